@@ -1,0 +1,8 @@
+rrsim_add_layer(import
+  SOURCES
+    src/input_error.cpp
+    src/scene_loader.cpp
+    src/urdf_import.cpp
+  PUBLIC_DEPENDS rrsim::kinematics
+  PRIVATE_DEPENDS yaml-cpp ${urdfdom_LIBRARIES})
+target_include_directories(rrsim_import PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -1,0 +1,7 @@
+rrsim_add_layer(kinematics
+  SOURCES
+    src/chain.cpp
+    src/forward_kinematics.cpp
+    src/jacobian.cpp
+    src/validity.cpp
+  PUBLIC_DEPENDS rrsim::geometry)

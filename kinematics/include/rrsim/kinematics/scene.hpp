@@ -1,0 +1,58 @@
+#pragma once
+/// @file
+/// A problem as a scene file states it (spec section 2): robot, obstacles, goal,
+/// start, passages and solver settings, in SI units.
+
+#include "rrsim/geometry/obstacles.hpp"
+#include "rrsim/kinematics/chain.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rrsim {
+
+/// The goal pose of the tool; with no rotation the goal is position-only.
+struct Goal {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Matrix3d> rotation;
+};
+
+/// A declared passage: link `link` (0..n) threads obstacle `obstacle` (an index into
+/// Scene::obstacles, always a wall).
+struct Passage {
+  std::size_t obstacle = 0;
+  int link = 0;
+};
+
+/// A mesh obstacle as declared, modeled into primitives by a later stage.
+struct MeshObstacle {
+  std::string name;
+  std::filesystem::path file;
+  double scale = 1.0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// Tolerances and margins of the solver and of the validity test.
+struct SolverSettings {
+  double margin = 0.0;                  ///< required clearance, metres
+  double position_tolerance = 1e-6;     ///< metres
+  double orientation_tolerance = 1e-6;  ///< radians
+};
+
+/// Everything a scene file says.
+struct Scene {
+  std::string name;
+  std::string description;
+  std::filesystem::path source;  ///< the file it was read from, if any
+  Chain robot;
+  std::vector<NamedObstacle> obstacles;
+  std::vector<MeshObstacle> meshes;
+  std::optional<Goal> goal;
+  std::optional<Eigen::VectorXd> start;  ///< radians
+  std::vector<Passage> passages;
+  SolverSettings solver;
+};
+
+}  // namespace rrsim

@@ -1,0 +1,9 @@
+rrsim_add_test(scene_loader_tests
+  SOURCES
+    scene_loader_test.cpp
+  LIBS rrsim::import)
+rrsim_add_test(urdf_tests
+  SOURCES
+    urdf_import_test.cpp
+    urdf_roundtrip_test.cpp
+  LIBS rrsim::import rrsim::export)

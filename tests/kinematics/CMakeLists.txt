@@ -1,0 +1,10 @@
+rrsim_add_test(kinematics_tests
+  SOURCES
+    chain_test.cpp
+    forward_kinematics_test.cpp
+    jacobian_test.cpp
+  LIBS rrsim::kinematics)
+rrsim_add_test(validity_tests
+  SOURCES
+    validity_test.cpp
+  LIBS rrsim::import)
