@@ -1,5 +1,7 @@
 rrsim_add_layer(export
   SOURCES
     src/atomic_file.cpp
+    src/check_report.cpp
     src/urdf_export.cpp
-  PUBLIC_DEPENDS rrsim::kinematics)
+  PUBLIC_DEPENDS rrsim::kinematics
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)

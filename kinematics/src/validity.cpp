@@ -1,0 +1,155 @@
+#include "rrsim/kinematics/validity.hpp"
+
+#include "rrsim/geometry/clearance.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <variant>
+
+namespace rrsim {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string format_number(double value, int precision = 6) {
+  std::ostringstream out;
+  out.precision(precision);
+  out << value;
+  return out.str();
+}
+
+Segment link_segment(const KinematicsWorkspace& ws, int link) {
+  return {ws.points[link], ws.points[link + 1]};
+}
+
+void check_limits(const Scene& scene, const Eigen::Ref<const Eigen::VectorXd>& q,
+                  const ValidityOptions& options, ValidityReport& report) {
+  const auto& limits = scene.robot.limits;
+  for (int i = 0; i < scene.robot.dof(); ++i) {
+    if (q[i] < limits[i].lower - options.limit_slack || q[i] > limits[i].upper + options.limit_slack) {
+      report.joints_out_of_limits.push_back(i);
+      report.problems.push_back("J" + std::to_string(i + 1) + " = " + format_number(q[i] * 180.0 / M_PI) +
+                                " deg outside its limits [" + format_number(limits[i].lower * 180.0 / M_PI) +
+                                ", " + format_number(limits[i].upper * 180.0 / M_PI) + "]");
+    }
+  }
+}
+
+void check_obstacles(const Scene& scene, const KinematicsWorkspace& ws, ValidityReport& report) {
+  const double radius = scene.robot.radius;
+  const int links = scene.robot.dof() + 1;
+  report.min_clearance = kInf;
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+    ObstacleClearance tightest{k, kInf, 0, 0.0};
+    for (int link = 0; link < links; ++link) {
+      const SegmentDistance d = signed_distance(link_segment(ws, link), scene.obstacles[k].shape);
+      if (d.distance - radius < tightest.clearance) tightest = {k, d.distance - radius, link, d.t};
+    }
+    report.obstacles.push_back(tightest);
+    if (tightest.clearance < report.min_clearance) {
+      report.min_clearance = tightest.clearance;
+      report.min_clearance_obstacle = static_cast<int>(k);
+    }
+    if (tightest.clearance < scene.solver.margin) {
+      report.problems.push_back("L" + std::to_string(tightest.link) + " vs " + scene.obstacles[k].name +
+                                ": clearance " + format_number(tightest.clearance) + " m below margin " +
+                                format_number(scene.solver.margin) + " m");
+    }
+  }
+}
+
+void check_self_clearance(const Scene& scene, const KinematicsWorkspace& ws, ValidityReport& report) {
+  const int links = scene.robot.dof() + 1;
+  report.self_clearance = kInf;
+  for (int i = 0; i < links; ++i) {
+    for (int j = i + 2; j < links; ++j) {
+      const double d = segment_segment_distance(link_segment(ws, i), link_segment(ws, j)).distance -
+                       2.0 * scene.robot.radius;
+      if (d < report.self_clearance) {
+        report.self_clearance = d;
+        report.self_pair_first = i;
+        report.self_pair_second = j;
+      }
+    }
+  }
+  if (report.self_clearance < 0.0) {
+    report.problems.push_back("self-collision of L" + std::to_string(report.self_pair_first) + " and L" +
+                              std::to_string(report.self_pair_second) + ": overlap " +
+                              format_number(-report.self_clearance) + " m");
+  }
+}
+
+void check_goal(const Scene& scene, const KinematicsWorkspace& ws, const ValidityOptions& options,
+                ValidityReport& report) {
+  if (!scene.goal) return;
+  report.position_error = (ws.tool.translation() - scene.goal->position).norm();
+  if (scene.goal->rotation) report.orientation_error = rotation_angle_between(*scene.goal->rotation, ws.tool.linear());
+  if (!options.require_goal) return;
+  if (report.position_error > scene.solver.position_tolerance) {
+    report.problems.push_back("position error " + format_number(report.position_error, 3) + " m above tolerance " +
+                              format_number(scene.solver.position_tolerance, 3) + " m");
+  }
+  if (report.orientation_error > scene.solver.orientation_tolerance) {
+    report.problems.push_back("orientation error " + format_number(report.orientation_error, 3) +
+                              " rad above tolerance " + format_number(scene.solver.orientation_tolerance, 3) + " rad");
+  }
+}
+
+bool inside_opening(const Wall& wall, const Eigen::Vector2d& at) {
+  for (const Opening& opening : wall.openings) {
+    const double off = opening.type == OpeningType::hole ? (at - opening.at).norm() : std::abs(at.x() - opening.at.x());
+    if (off <= opening.half_width) return true;
+  }
+  return false;
+}
+
+void check_passages(const Scene& scene, const KinematicsWorkspace& ws, ValidityReport& report) {
+  for (const Passage& passage : scene.passages) {
+    PassageCheck result{passage, false, false, Eigen::Vector2d::Zero()};
+    const NamedObstacle& obstacle = scene.obstacles[passage.obstacle];
+    const std::string link_name = "L" + std::to_string(passage.link);
+    if (const auto* wall = std::get_if<Wall>(&obstacle.shape)) {
+      const Vec3 a = wall_coordinates(*wall, ws.points[passage.link]);
+      const Vec3 b = wall_coordinates(*wall, ws.points[passage.link + 1]);
+      if (a.z() * b.z() <= 0.0 && a.z() != b.z()) {
+        const double t = a.z() / (a.z() - b.z());
+        result.crosses = true;
+        result.at = (a + t * (b - a)).head<2>();
+        result.inside = inside_opening(*wall, result.at);
+      }
+      if (!result.crosses) report.problems.push_back(link_name + " does not cross " + obstacle.name);
+      else if (!result.inside) report.problems.push_back(link_name + " crosses " + obstacle.name + " outside its openings");
+    }
+    report.passages.push_back(result);
+  }
+}
+
+}  // namespace
+
+double rotation_angle_between(const Eigen::Matrix3d& R_a, const Eigen::Matrix3d& R_b) {
+  // atan2 of the rotation's sine and cosine keeps full accuracy near 0 and pi, unlike acos of the trace.
+  const Eigen::Matrix3d M = R_a.transpose() * R_b;
+  const Eigen::Vector3d axis_sin(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
+  return std::atan2(0.5 * axis_sin.norm(), 0.5 * (M.trace() - 1.0));
+}
+
+ValidityReport check_configuration(const Scene& scene, KinematicsWorkspace& ws,
+                                   const Eigen::Ref<const Eigen::VectorXd>& q, const ValidityOptions& options) {
+  ValidityReport report;
+  if (q.size() != scene.robot.dof()) {
+    report.problems.push_back("configuration has " + std::to_string(q.size()) + " values, the robot has " +
+                              std::to_string(scene.robot.dof()) + " joints");
+    return report;
+  }
+  forward_kinematics(scene.robot, ws, q);
+  check_limits(scene, q, options, report);
+  check_obstacles(scene, ws, report);
+  check_self_clearance(scene, ws, report);
+  check_goal(scene, ws, options, report);
+  check_passages(scene, ws, report);
+  report.valid = report.problems.empty();
+  return report;
+}
+
+}  // namespace rrsim

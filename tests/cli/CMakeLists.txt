@@ -1,0 +1,30 @@
+# Tests of the rrsim command as a user runs it, and its agreement with the independent checker.
+find_program(RRSIM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+set(RRCHECK ${PROJECT_SOURCE_DIR}/../shared/tools/rrcheck.py)
+
+file(GLOB sample_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/samples/*.yaml)
+foreach(scene ${sample_scenes})
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME cli.check_sample.${stem} COMMAND rrsim check ${scene})
+endforeach()
+
+# The configurations the reference scenes were made from (issue 2): rrsim and rrcheck
+# must agree on validity and on clearance to 1e-6 m.
+set(reference_paper12 "0,0,90,25,0,-25,18,0,-18,20,-35,10")
+set(reference_paper14 "0,0,90,25,0,-25,0,18,0,-18,30,0,-40,15")
+set(reference_six "0,0,85,10,-8,-12,6,9,-5,-10,8,12,-6,-9,7,10,5,20,-30,10")
+foreach(stem paper12 paper14 six)
+  add_test(NAME cli.agrees_with_rrcheck.${stem}
+           COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/agree_with_rrcheck.py
+                   --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK}
+                   --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml --q ${reference_${stem}} --expect-valid)
+  add_test(NAME cli.agrees_with_rrcheck_random.${stem}
+           COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/agree_with_rrcheck.py
+                   --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK}
+                   --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml --q ${reference_${stem}}
+                   --perturb 40 --seed 7)
+endforeach()
+
+add_test(NAME cli.exit_codes
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
+                 --rrsim $<TARGET_FILE:rrsim> --samples ${PROJECT_SOURCE_DIR}/samples)

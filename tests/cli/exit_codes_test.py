@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Exit status and messages of `rrsim` for good and bad invocations (spec section 5)."""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rrsim", required=True)
+    ap.add_argument("--samples", required=True)
+    args = ap.parse_args()
+    paper14 = os.path.join(args.samples, "paper14.yaml")
+    tmp = tempfile.mkdtemp()
+    broken = os.path.join(tmp, "broken.yaml")
+    with open(broken, "w") as f:
+        f.write("format: rrsim-scene/1\nrobot:\n  joints: R P Q\n  links: [1, 1, 1, 1]\n  radius: 0.02\n")
+
+    ref = "0,0,90,25,0,-25,0,18,0,-18,30,0,-40,15"
+    bent = "0,0,90,25,0,-25,0,18,0,-18,30,0,-40,25"
+    # (arguments, expected status, substring expected on stdout or stderr)
+    cases = [
+        (["--help"], 0, "check"),
+        (["check", "--help"], 0, "--q"),
+        ([], 2, ""),
+        (["frobnicate"], 2, ""),
+        (["check"], 2, "scene"),
+        (["check", paper14], 0, "14 joints"),
+        (["check", paper14, "--q", ref], 0, "verdict: valid"),
+        (["check", paper14, "--q", bent], 1, "orientation error"),
+        (["check", paper14, "--q", "1,2,3"], 2, "expected 14 joint angles"),
+        (["check", paper14, "--q", ref.replace("90", "ninety")], 2, "ninety"),
+        (["check", os.path.join(tmp, "missing.yaml")], 2, "missing.yaml"),
+        (["check", broken], 2, "robot.joints"),
+        (["check", paper14, "--json"], 0, "\"joints\": 14"),
+    ]
+    failed = 0
+    for argv, status, needle in cases:
+        run = subprocess.run([args.rrsim] + argv, capture_output=True, text=True)
+        out = run.stdout + run.stderr
+        ok = run.returncode == status and needle in out
+        if status == 2 and argv and argv[0] != "--help":
+            ok = ok and len(run.stderr.strip().splitlines()) >= 1 and "Traceback" not in out
+        if status == 2 and argv[:1] == ["check"] and len(argv) > 1:
+            ok = ok and len(run.stderr.strip().splitlines()) == 1  # one-line error
+        print("%s rrsim %s -> %d (expected %d)" % ("ok  " if ok else "FAIL", " ".join(argv)[:80], run.returncode, status))
+        if not ok:
+            print("   stdout: %s\n   stderr: %s" % (run.stdout.strip()[:300], run.stderr.strip()[:300]))
+            failed += 1
+    print("%d passed, %d failed" % (len(cases) - failed, failed))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.22)
+project(rrsim_consumer LANGUAGES CXX)
+find_package(rrsim 0.1 REQUIRED)
+add_executable(rrsim_consumer main.cpp)
+target_link_libraries(rrsim_consumer PRIVATE rrsim::import rrsim::export)
