@@ -4,4 +4,5 @@ rrsim_add_layer(kinematics
     src/forward_kinematics.cpp
     src/jacobian.cpp
     src/validity.cpp
+    src/analytic/trig_roots.cpp
   PUBLIC_DEPENDS rrsim::geometry)

@@ -8,3 +8,4 @@ rrsim_add_test(validity_tests
   SOURCES
     validity_test.cpp
   LIBS rrsim::import)
+add_subdirectory(analytic)
