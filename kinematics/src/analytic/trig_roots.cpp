@@ -11,14 +11,15 @@ constexpr double kPi = std::numbers::pi;
 // Roots closer than this are one root (a tangency polished from both sides).
 constexpr double kMergeAngle = 1e-7;
 
-// Newton on f from phi, falling back to Newton on f' (a double root whose pair turned
-// complex by round-off lies at the critical point); returns the best point found.
+// Newton on f from phi, falling back to (or, for the real part of a complex pair, starting
+// with) Newton on f': a double root split by round-off lies at the critical point.
+// Returns the best point found.
 template <class Poly>
-double polish(const Poly& f, double phi, double tolerance) {
+double polish(const Poly& f, double phi, double tolerance, bool critical_first = false) {
   double best = phi;
   double best_value = std::abs(f(phi));
   double x = phi;
-  for (int step = 0; step < 4 && best_value > 0.0; ++step) {
+  for (int step = 0; step < 4 && best_value > 0.0 && !critical_first; ++step) {
     const double slope = f.derivative(x);
     if (slope == 0.0) break;
     x -= f(x) / slope;
@@ -29,7 +30,7 @@ double polish(const Poly& f, double phi, double tolerance) {
     }
   }
   if constexpr (requires { f.second_derivative(phi); }) {
-    if (best_value > tolerance) {
+    if (best_value > tolerance || critical_first) {
       x = phi;
       for (int step = 0; step < 4; ++step) {
         const double curvature = f.second_derivative(x);
@@ -77,21 +78,22 @@ FixedList<double, 4> collect(const Poly& f, const FixedList<double, N>& candidat
   return out;
 }
 
-// Roots (or the real part of complex ones) of y^2 + B y + C.
-void quadratic_candidates(double B, double C, FixedList<double, 4>& out) {
+// Roots (or the real part of complex ones, flagged) of y^2 + B y + C.
+void quadratic_candidates(double B, double C, QuarticCandidates& out) {
   const double disc = B * B - 4.0 * C;
   if (disc < 0.0) {
-    out.push_back(-0.5 * B);
+    out.from_complex_pair[static_cast<std::size_t>(out.x.count)] = true;
+    out.x.push_back(-0.5 * B);
     return;
   }
   const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
   if (q == 0.0) {
-    out.push_back(0.0);
-    out.push_back(0.0);
+    out.x.push_back(0.0);
+    out.x.push_back(0.0);
     return;
   }
-  out.push_back(q);
-  out.push_back(C / q);
+  out.x.push_back(q);
+  out.x.push_back(C / q);
 }
 
 }  // namespace
@@ -189,13 +191,13 @@ double largest_cubic_root(double a, double b, double c) {
   return x;
 }
 
-FixedList<double, 4> quartic_root_candidates(double a, double b, double c, double d) {
+QuarticCandidates quartic_root_candidates(double a, double b, double c, double d) {
   // Depressed: x = y - a/4, y^4 + p y^2 + q y + r.
   const double a2 = a * a;
   const double p = b - 3.0 * a2 / 8.0;
   const double q = c - 0.5 * a * b + a2 * a / 8.0;
   const double r = d - 0.25 * a * c + a2 * b / 16.0 - 3.0 * a2 * a2 / 256.0;
-  FixedList<double, 4> ys;
+  QuarticCandidates ys;
   // Resolvent: (y^2 + p/2 + m)^2 = (s y - q / (2 s))^2 with s = sqrt(2 m).
   const double m = std::max(0.0, largest_cubic_root(p, 0.25 * p * p - r, -0.125 * q * q));
   const double scale = 1.0 + std::abs(p) + std::sqrt(std::abs(r));
@@ -211,21 +213,24 @@ FixedList<double, 4> quartic_root_candidates(double a, double b, double c, doubl
       const double sq = std::sqrt(disc);
       for (double z : {0.5 * (-p + sq), 0.5 * (-p - sq)}) {
         const double y = std::sqrt(std::max(z, 0.0));
-        ys.push_back(y);
-        ys.push_back(-y);
+        ys.x.push_back(y);
+        ys.x.push_back(-y);
+        // A negative z gives y = +-i sqrt(-z): its real part is 0.
+        ys.from_complex_pair[static_cast<std::size_t>(ys.x.count - 1)] = z < 0.0;
+        ys.from_complex_pair[static_cast<std::size_t>(ys.x.count - 2)] = z < 0.0;
       }
     } else {
       // z = alpha +- i beta: Re sqrt(z) = +- sqrt((|z| + alpha) / 2).
       const double alpha = -0.5 * p;
       const double modulus = std::sqrt(std::max(r, 0.0));
       const double y = std::sqrt(std::max(0.0, 0.5 * (modulus + alpha)));
-      ys.push_back(y);
-      ys.push_back(-y);
+      ys.x.push_back(y);
+      ys.x.push_back(-y);
+      ys.from_complex_pair = {true, true, false, false};
     }
   }
-  FixedList<double, 4> xs;
-  for (double y : ys) xs.push_back(y - 0.25 * a);
-  return xs;
+  for (int n = 0; n < ys.x.count; ++n) ys.x[n] -= 0.25 * a;
+  return ys;
 }
 
 TrigRoots trig_roots(const TrigPoly2& f, double zero_tolerance, double root_tolerance) {
@@ -261,10 +266,13 @@ TrigRoots trig_roots(const TrigPoly2& f, double zero_tolerance, double root_tole
   const double e2 = 2.0 * c0 - 6.0 * c2;
   const double e1 = 2.0 * s1 + 4.0 * s2;
   const double e0 = c0 + c1 + c2;
-  const FixedList<double, 4> ts = quartic_root_candidates(e3 / e4, e2 / e4, e1 / e4, e0 / e4);
-  const double tolerance = root_tolerance * norm;
+  const QuarticCandidates ts = quartic_root_candidates(e3 / e4, e2 / e4, e1 / e4, e0 / e4);
+  const double tolerance = root_tolerance > 0.0 ? root_tolerance : 1e-13 * norm;
   FixedList<double, 4> candidates;
-  for (double t : ts) candidates.push_back(polish(f, shift + 2.0 * std::atan(t), tolerance));
+  for (int m = 0; m < ts.x.count; ++m) {
+    candidates.push_back(polish(f, shift + 2.0 * std::atan(ts.x[m]), tolerance,
+                                ts.from_complex_pair[static_cast<std::size_t>(m)]));
+  }
   out.roots = collect(f, candidates, tolerance);
   return out;
 }
@@ -277,7 +285,7 @@ TrigRoots trig_roots(const TrigPoly1& f, double zero_tolerance, double root_tole
     return out;
   }
   const double amplitude = std::hypot(f.a, f.b);
-  const double tolerance = root_tolerance * norm;
+  const double tolerance = root_tolerance > 0.0 ? root_tolerance : 1e-13 * norm;
   if (amplitude == 0.0) return out;
   const double x = -f.c / amplitude;
   // Beyond 1 by round-off only: a tangency, kept as a candidate for the check below.

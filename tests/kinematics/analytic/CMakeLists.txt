@@ -1,4 +1,5 @@
 rrsim_add_test(analytic_tests
   SOURCES
     trig_roots_test.cpp
+    obstacle_constraints_test.cpp
   LIBS rrsim::kinematics)

@@ -79,3 +79,42 @@ bool all_matched(const std::vector<double>& reference, const Found& found, doubl
 }
 
 }  // namespace rrsim::analytic::testing
+
+#include <Eigen/Core>
+#include <random>
+
+namespace rrsim::analytic::testing {
+
+/// Random unit vector.
+inline Eigen::Vector3d random_unit(std::mt19937& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Vector3d v;
+  do {
+    v = {n(rng), n(rng), n(rng)};
+  } while (v.norm() < 1e-3);
+  return v.normalized();
+}
+
+/// Random point in the cube [-h, h]^3.
+inline Eigen::Vector3d random_point(std::mt19937& rng, double h = 0.5) {
+  std::uniform_real_distribution<double> u(-h, h);
+  return {u(rng), u(rng), u(rng)};
+}
+
+/// Random unit vector perpendicular to the unit vector a.
+inline Eigen::Vector3d random_perpendicular(std::mt19937& rng, const Eigen::Vector3d& a) {
+  Eigen::Vector3d v;
+  do {
+    v = random_unit(rng);
+    v -= a * a.dot(v);
+  } while (v.norm() < 1e-2);
+  return v.normalized();
+}
+
+/// Random angle in (-pi, pi].
+inline double random_angle(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
+  return u(rng);
+}
+
+}  // namespace rrsim::analytic::testing

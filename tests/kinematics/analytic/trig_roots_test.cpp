@@ -149,7 +149,7 @@ TEST(TrigRoots, QuarticCandidatesContainRealRoots) {
     const auto xs = quartic_root_candidates(a, b, c, d);
     for (double r : {r1, r2, r3, r4}) {
       double best = 1e9;
-      for (double x : xs) best = std::min(best, std::abs(x - r));
+      for (double x : xs.x) best = std::min(best, std::abs(x - r));
       EXPECT_LT(best, 1e-5) << trial;
     }
   }

@@ -79,17 +79,25 @@ struct TrigRoots {
   bool identically_zero = false;
 };
 
-/// All real roots of a degree-2 polynomial. A candidate is a root when
-/// |f| <= root_tolerance * f.norm(); f is identically zero when f.norm() <= zero_tolerance.
-TrigRoots trig_roots(const TrigPoly2& f, double zero_tolerance = 0.0, double root_tolerance = 1e-13);
+/// All real roots of a degree-2 polynomial. A polished candidate is a root when
+/// |f| <= root_tolerance (absolute; 0 means 1e-13 f.norm()); f is identically zero when
+/// f.norm() <= zero_tolerance.
+TrigRoots trig_roots(const TrigPoly2& f, double zero_tolerance = 0.0, double root_tolerance = 0.0);
 
 /// All real roots of a degree-1 polynomial: phi = atan2(b, a) +- acos(-c / hypot(a, b));
 /// a tangency (|c| = hypot(a, b) within round-off) gives one root.
-TrigRoots trig_roots(const TrigPoly1& f, double zero_tolerance = 0.0, double root_tolerance = 1e-13);
+TrigRoots trig_roots(const TrigPoly1& f, double zero_tolerance = 0.0, double root_tolerance = 0.0);
+
+/// Candidate roots of a quartic: real roots, and the real part of each complex pair
+/// (flagged: a double root split by round-off, to be polished as a critical point).
+struct QuarticCandidates {
+  FixedList<double, 4> x;
+  std::array<bool, 4> from_complex_pair{};
+};
 
 /// Real roots of the monic quartic x^4 + a x^3 + b x^2 + c x + d by Ferrari's method,
-/// plus the real part of each complex-conjugate pair (a candidate double root); unpolished.
-FixedList<double, 4> quartic_root_candidates(double a, double b, double c, double d);
+/// plus the real part of each complex-conjugate pair; unpolished.
+QuarticCandidates quartic_root_candidates(double a, double b, double c, double d);
 
 /// Largest real root of the monic cubic x^3 + a x^2 + b x + c (Cardano / trigonometric form,
 /// Newton-polished).
