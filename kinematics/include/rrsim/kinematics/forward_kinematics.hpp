@@ -25,6 +25,7 @@ struct KinematicsWorkspace {
 };
 
 /// Computes every frame of `chain` at joint angles `q` (radians, size n) into `ws`.
+/// Throws std::invalid_argument when q or ws does not fit the chain.
 void forward_kinematics(const Chain& chain, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// Convenience: the tool frame X_WT at `q` (allocates a workspace).
