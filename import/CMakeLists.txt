@@ -2,6 +2,8 @@ rrsim_add_layer(import
   SOURCES
     src/input_error.cpp
     src/scene_loader.cpp
+    src/scene_obstacles.cpp
+    src/yaml_fields.cpp
     src/urdf_import.cpp
   PUBLIC_DEPENDS rrsim::kinematics
   PRIVATE_DEPENDS yaml-cpp ${urdfdom_LIBRARIES})

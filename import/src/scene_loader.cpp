@@ -1,0 +1,270 @@
+#include "rrsim/import/scene_loader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+#include "rrsim/import/input_error.hpp"
+#include "rrsim/import/urdf_import.hpp"
+#include "scene_obstacles.hpp"
+#include "yaml_fields.hpp"
+
+namespace rrsim {
+namespace {
+
+using detail::Field;
+using detail::format_number;
+using detail::Mapping;
+
+namespace fs = std::filesystem;
+
+constexpr std::string_view kFormat = "rrsim-scene/1";
+// rrcheck's slack when it tests joint limits, radians.
+constexpr double kLimitSlack = 1e-9;
+
+double to_degrees(double radians) { return radians / detail::kRadiansPerDegree; }
+
+YAML::Node parse_document(std::string_view text, const fs::path& file) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& error) {
+    throw InputError(file, error.mark.is_null() ? 0 : error.mark.line + 1, "", "YAML syntax error: " + error.msg);
+  }
+  if (documents.empty() || (documents.size() == 1 && documents.front().IsNull())) {
+    throw InputError(file, 0, "", "the file is empty; expected a scene mapping starting with format: rrsim-scene/1");
+  }
+  if (documents.size() > 1) {
+    throw InputError(file, detail::line_of(documents[1], 0), "",
+                     "expected one YAML document, found " + std::to_string(documents.size()));
+  }
+  return documents.front();
+}
+
+JointLimit read_limit_pair(const Field& field) {
+  if (!field.node().IsSequence() || field.node().size() != 2) field.expected("a pair [lower, upper] in degrees");
+  const std::vector<double> pair = detail::numbers(field);
+  if (!(pair[0] < pair[1])) {
+    field.fail("expected lower < upper, found [" + format_number(pair[0]) + ", " + format_number(pair[1]) + "] deg");
+  }
+  return {pair[0] * detail::kRadiansPerDegree, pair[1] * detail::kRadiansPerDegree};
+}
+
+// One pair [lo, hi] for all joints, or a list of n pairs.
+std::vector<JointLimit> read_limits(const Field& field, int dof) {
+  const std::vector<Field> items = field.items("[lower, upper] in degrees, or one such pair per joint");
+  if (items.empty() || !items.front().node().IsSequence()) return {read_limit_pair(field)};
+  if (static_cast<int>(items.size()) != dof) {
+    field.fail("expected one pair [lower, upper] or " + std::to_string(dof) + " pairs (one per joint), found " +
+               std::to_string(items.size()) + (items.size() == 1 ? " pair" : " pairs"));
+  }
+  std::vector<JointLimit> limits;
+  for (const Field& item : items) limits.push_back(read_limit_pair(item));
+  return limits;
+}
+
+// make_chain names the field first ("links[3]: ...", "limits[2] (J3): ..."); point at it in the file.
+[[noreturn]] void fail_chain(const Mapping& robot, const std::string& message) {
+  const std::string key = message.substr(0, message.find_first_of("[ :"));
+  if (key != "joints" && key != "links" && key != "radius" && key != "limits" && key != "base") {
+    robot.field().fail(message);
+  }
+  const std::size_t colon = message.find(": ");
+  const std::string reason = colon == std::string::npos ? message : message.substr(colon + 2);
+  const Field field = robot.get(key);
+  if (key.size() < message.size() && message[key.size()] == '[' && field.node().IsSequence()) {
+    std::size_t index = 0;
+    const char* first = message.data() + key.size() + 1;
+    const auto parsed = std::from_chars(first, message.data() + message.size(), index);
+    if (parsed.ec == std::errc() && index < field.node().size()) field.items()[index].fail(reason);
+  }
+  field.fail(reason);
+}
+
+Chain read_urdf_robot(const Mapping& robot, const fs::path& folder) {
+  robot.allow_only({"urdf", "radius"}, "is not allowed together with 'urdf', which gives the whole robot");
+  const fs::path urdf = detail::existing_file(robot.get("urdf"), folder);
+  std::optional<double> radius;
+  if (const auto radius_field = robot.find("radius")) radius = detail::positive(*radius_field, "m");
+  try {
+    return load_urdf(urdf, radius);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& error) {
+    robot.get("urdf").fail(error.what());
+  }
+}
+
+Chain read_robot(const Field& field, const fs::path& folder) {
+  const Mapping robot(field, "a mapping {joints, links, radius, limits, base} or {urdf, radius}");
+  if (robot.find("urdf")) return read_urdf_robot(robot, folder);
+  robot.allow_only({"joints", "links", "radius", "limits", "base", "urdf"});
+
+  const Field joints = robot.get("joints");
+  std::vector<JointAxis> axes;
+  try {
+    axes = parse_composition(detail::text(joints));
+  } catch (const std::invalid_argument& error) {
+    joints.fail(std::string(error.what()) + " (composition \"" + joints.node().Scalar() + "\")");
+  }
+  const int n = static_cast<int>(axes.size());
+
+  const Field links = robot.get("links");
+  if (!links.node().IsSequence() || static_cast<int>(links.node().size()) != n + 1) {
+    links.expected("a list of " + std::to_string(n + 1) + " lengths L0..L" + std::to_string(n) + " for " +
+                   std::to_string(n) + " joints");
+  }
+  std::vector<double> lengths;
+  for (const Field& item : links.items()) lengths.push_back(detail::non_negative(item, "m"));
+
+  const double radius = detail::positive(robot.get("radius"), "m");
+  std::vector<JointLimit> limits{{-M_PI, M_PI}};  // rrcheck's default [-180, 180] deg
+  if (const auto limits_field = robot.find("limits")) limits = read_limits(*limits_field, n);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  if (const auto base_field = robot.find("base")) base = detail::pose(*base_field);
+
+  try {
+    return make_chain(std::move(axes), std::move(lengths), radius, std::move(limits), base);
+  } catch (const std::invalid_argument& error) {
+    fail_chain(robot, error.what());
+  }
+}
+
+Goal read_goal(const Field& field) {
+  const Mapping goal(field, "a mapping {position: [x, y, z], rpy: [r, p, y]}");
+  goal.allow_only({"position", "rpy"});
+  Goal out;
+  out.position = detail::vector3(goal.get("position"));
+  if (const auto rpy = goal.find("rpy")) out.rotation = detail::rotation_from_rpy_degrees(*rpy);
+  return out;
+}
+
+Eigen::VectorXd read_start(const Field& field, const Chain& robot) {
+  const Mapping start(field, "a mapping {q: [angles in degrees]}");
+  start.allow_only({"q"});
+  const Field q = start.get("q");
+  const int n = robot.dof();
+  if (!q.node().IsSequence() || static_cast<int>(q.node().size()) != n) {
+    q.expected("a list of " + std::to_string(n) + " joint angles in degrees (one per joint)");
+  }
+  const std::vector<Field> items = q.items();
+  Eigen::VectorXd angles(n);
+  for (int i = 0; i < n; ++i) {
+    const double degrees = detail::number(items[i]);
+    angles[i] = degrees * detail::kRadiansPerDegree;
+    const JointLimit& limit = robot.limits[i];
+    if (angles[i] < limit.lower - kLimitSlack || angles[i] > limit.upper + kLimitSlack) {
+      items[i].fail("joint J" + std::to_string(i + 1) + " at " + format_number(degrees) +
+                    " deg is outside its limits [" + format_number(to_degrees(limit.lower)) + ", " +
+                    format_number(to_degrees(limit.upper)) + "] deg");
+    }
+  }
+  return angles;
+}
+
+const char* shape_name(const Obstacle& shape) {
+  if (std::holds_alternative<Ball>(shape)) return "ball";
+  if (std::holds_alternative<Pillar>(shape)) return "pillar";
+  return "wall";
+}
+
+std::size_t find_wall(const Field& field, const Scene& scene) {
+  const std::string name = detail::text(field);
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
+    if (scene.obstacles[k].name != name) continue;
+    const auto* wall = std::get_if<Wall>(&scene.obstacles[k].shape);
+    if (wall == nullptr) {
+      field.fail("obstacle '" + name + "' is a " + shape_name(scene.obstacles[k].shape) +
+                 "; a passage needs a wall (type hole, gap or wall)");
+    }
+    if (wall->openings.empty()) field.fail("wall '" + name + "' has no opening to pass through");
+    return k;
+  }
+  for (const MeshObstacle& mesh : scene.meshes) {
+    if (mesh.name == name)
+      field.fail("obstacle '" + name + "' is a mesh; a passage needs a wall (type hole, gap or wall)");
+  }
+  std::string names;
+  for (const NamedObstacle& obstacle : scene.obstacles) names += (names.empty() ? "" : ", ") + obstacle.name;
+  for (const MeshObstacle& mesh : scene.meshes) names += (names.empty() ? "" : ", ") + mesh.name;
+  field.fail("no obstacle named '" + name + "'; the obstacles are: " + (names.empty() ? "(none)" : names));
+}
+
+std::vector<Passage> read_passages(const Field& field, const Scene& scene) {
+  std::vector<Passage> passages;
+  for (const Field& item : field.items("a list of {obstacle: name, link: index}")) {
+    const Mapping passage(item, "a mapping {obstacle: name, link: index}");
+    passage.allow_only({"obstacle", "link"});
+    Passage p;
+    p.obstacle = find_wall(passage.get("obstacle"), scene);
+    p.link = static_cast<int>(detail::integer(passage.get("link"), 0, scene.robot.dof()));
+    passages.push_back(p);
+  }
+  return passages;
+}
+
+SolverSettings read_solver(const Field& field) {
+  const Mapping solver(field, "a mapping {margin, tolerance: {position, orientation}}");
+  solver.allow_only({"margin", "tolerance"});
+  SolverSettings out;
+  if (const auto margin = solver.find("margin")) out.margin = detail::non_negative(*margin, "m");
+  if (const auto tolerance_field = solver.find("tolerance")) {
+    const Mapping tolerance(*tolerance_field, "a mapping {position: metres, orientation: radians}");
+    tolerance.allow_only({"position", "orientation"});
+    if (const auto p = tolerance.find("position")) out.position_tolerance = detail::positive(*p, "m");
+    if (const auto o = tolerance.find("orientation")) out.orientation_tolerance = detail::positive(*o, "rad");
+  }
+  return out;
+}
+
+}  // namespace
+
+Scene load_scene(const fs::path& file) {
+  std::error_code error;
+  if (!fs::exists(file, error)) throw InputError(file, 0, "", "cannot read the scene: no such file");
+  if (fs::is_directory(file, error)) throw InputError(file, 0, "", "cannot read the scene: it is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, 0, "", "cannot open the scene file for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(file, 0, "", "error while reading the scene file");
+  return parse_scene(text.str(), file);
+}
+
+Scene parse_scene(std::string_view text, const fs::path& file) {
+  const YAML::Node root = parse_document(text, file);
+  const Field top(root, file, "", detail::line_of(root, 0));
+  const Mapping scene_map(top, "a mapping of scene fields (format, robot, obstacles, ...)");
+  const Field format = scene_map.get("format");
+  if (!format.node().IsScalar()) format.expected(std::string(kFormat));
+  if (format.node().Scalar() != kFormat) {
+    format.fail("expected " + std::string(kFormat) + ", found '" + format.node().Scalar() + "'");
+  }
+  scene_map.allow_only({"format", "name", "description", "robot", "obstacles", "goal", "start", "passages", "solver"});
+
+  const fs::path folder = file.parent_path();
+  Scene scene;
+  scene.source = file;
+  scene.name = file.stem().string();
+  if (const auto name = scene_map.find("name")) {
+    scene.name = detail::text(*name);
+    if (scene.name.empty()) name->expected("a non-empty name");
+  }
+  if (const auto description = scene_map.find("description")) scene.description = detail::text(*description);
+  scene.robot = read_robot(scene_map.get("robot"), folder);
+  if (const auto obstacles = scene_map.find("obstacles")) {
+    detail::SceneObstacles read = detail::read_obstacles(*obstacles, folder);
+    scene.obstacles = std::move(read.solids);
+    scene.meshes = std::move(read.meshes);
+  }
+  if (const auto goal = scene_map.find("goal")) scene.goal = read_goal(*goal);
+  if (const auto start = scene_map.find("start")) scene.start = read_start(*start, scene.robot);
+  if (const auto passages = scene_map.find("passages")) scene.passages = read_passages(*passages, scene);
+  if (const auto solver = scene_map.find("solver")) scene.solver = read_solver(*solver);
+  return scene;
+}
+
+}  // namespace rrsim
