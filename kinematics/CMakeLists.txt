@@ -4,7 +4,10 @@ rrsim_add_layer(kinematics
     src/forward_kinematics.cpp
     src/jacobian.cpp
     src/validity.cpp
+    src/constraint_equations.cpp
+    src/newton_solver.cpp
     src/analytic/trig_roots.cpp
     src/analytic/joint_geometry.cpp
     src/analytic/obstacle_constraints.cpp
+    src/analytic/position_orientation.cpp
   PUBLIC_DEPENDS rrsim::geometry)

@@ -1,5 +1,7 @@
 #include "rrsim/kinematics/analytic/obstacle_constraints.hpp"
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <limits>
 
@@ -28,6 +30,39 @@ double squared_line_distance(const Vec3& x, const Vec3& d, const Vec3& s, const 
   if (nn < kParallel) return (x - s).cross(e).squaredNorm();
   const double along = (x - s).dot(n) / nn;
   return along * along;
+}
+
+// Gauss-Newton on the point's offset from the hole axis in (delta_i, delta_j), with a
+// pseudo-inverse step: a double root (axis i perpendicular to the hole axis) leaves the
+// closed form off by the square root of round-off, which these steps remove.
+double polish_point_on_axis(const JointLine& joint_i, const JointLine& joint_j, const Vec3& point, const HoleAxis& hole,
+                            AnglePair& pair, int max_steps = 4) {
+  const Vec3& e = hole.direction;
+  const auto offset = [&](const AnglePair& p) {
+    const Vec3 r = rotate_point(joint_i, p.first, rotate_point(joint_j, p.second, point)) - hole.center;
+    return Vec3(r - e * e.dot(r));
+  };
+  Vec3 r = offset(pair);
+  for (int step = 0; step < max_steps; ++step) {
+    const Vec3 y = rotate_point(joint_i, pair.first, rotate_point(joint_j, pair.second, point));
+    const JointLine j1 = rotate_line(joint_i, pair.first, joint_j);
+    Eigen::Matrix<double, 3, 2> J;
+    J.col(0) = joint_i.axis.cross(y - joint_i.origin);
+    J.col(1) = j1.axis.cross(y - j1.origin);
+    J -= e * (e.transpose() * J);
+    const Eigen::JacobiSVD<Eigen::Matrix<double, 3, 2>> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Vector2d sv = svd.singularValues();
+    Eigen::Vector2d inv = Eigen::Vector2d::Zero();
+    for (int m = 0; m < 2; ++m) inv[m] = sv[m] > 1e-10 * sv[0] ? 1.0 / sv[m] : 0.0;
+    const Eigen::Vector2d step_vec =
+        svd.matrixV() * inv.asDiagonal() * svd.matrixU().leftCols<2>().transpose() * r;
+    const AnglePair next{wrap_angle(pair.first - step_vec[0]), wrap_angle(pair.second - step_vec[1])};
+    const Vec3 rn = offset(next);
+    if (rn.norm() >= r.norm()) break;
+    pair = next;
+    r = rn;
+  }
+  return r.norm();
 }
 
 }  // namespace
@@ -182,9 +217,13 @@ FixedList<AnglePair, 8> hole_point_on_axis(const JointLine& joint_i, const Joint
     }
     for (double t : ts) {
       const Vec3 q = hole.center + t * e;
-      const double delta_i = rotation_onto(a, r, q - joint_i.origin);
-      const Vec3 final_point = rotate_point(joint_i, delta_i, y);
-      if (accept_branch((final_point - hole.center).cross(e).norm(), scale)) push_unique(out, {delta_i, delta_j});
+      AnglePair pair{rotation_onto(a, r, q - joint_i.origin), delta_j};
+      double error = (rotate_point(joint_i, pair.first, y) - hole.center).cross(e).norm();
+      // A far-off crossing is the quadratic's other root: only near ones are polished.
+      if (error > kBranchTolerance * scale && error < 1e-6 * scale) {
+        error = polish_point_on_axis(joint_i, joint_j, point, hole, pair);
+      }
+      if (accept_branch(error, scale)) push_unique(out, pair);
     }
   }
   return out;
@@ -238,9 +277,14 @@ ThickHoleAlignment align_thick_hole(const Chain& chain, KinematicsWorkspace& ws,
     const auto point_pairs =
         hole_point_on_axis(joint_line(ws, joints.i), joint_line(ws, joints.j), ws.points[static_cast<std::size_t>(link)], hole);
     const int a = smallest(point_pairs);
-    if (a < 0) return result;
-    q[joints.i] += point_pairs[a].first;
-    q[joints.j] += point_pairs[a].second;
+    AnglePair step = a >= 0 ? point_pairs[a] : AnglePair{};
+    if (a < 0) {
+      // The axis misses the surface J_i, J_j sweep: take the locally closest point instead.
+      polish_point_on_axis(joint_line(ws, joints.i), joint_line(ws, joints.j), ws.points[static_cast<std::size_t>(link)],
+                           hole, step);
+    }
+    q[joints.i] += step.first;
+    q[joints.j] += step.second;
     forward_kinematics(chain, ws, q);
     const auto direction_pairs = hole_link_along_axis(joint_line(ws, joints.k), joint_line(ws, joints.m),
                                                       link_line(chain, ws, link).direction, hole);
