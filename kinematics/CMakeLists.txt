@@ -6,6 +6,10 @@ rrsim_add_layer(kinematics
     src/validity.cpp
     src/constraint_equations.cpp
     src/newton_solver.cpp
+    src/backbone.cpp
+    src/sweep_plan.cpp
+    src/semi_analytic_solver.cpp
+    src/ik_solver.cpp
     src/analytic/trig_roots.cpp
     src/analytic/joint_geometry.cpp
     src/analytic/obstacle_constraints.cpp

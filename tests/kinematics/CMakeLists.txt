@@ -8,4 +8,9 @@ rrsim_add_test(validity_tests
   SOURCES
     validity_test.cpp
   LIBS rrsim::import)
+rrsim_add_test(solver_tests
+  SOURCES
+    constraint_equations_test.cpp
+    newton_solver_test.cpp
+  LIBS rrsim::import)
 add_subdirectory(analytic)

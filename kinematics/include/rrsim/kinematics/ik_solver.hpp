@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// Inverse kinematics under obstacle restraint, from a scene: the analytic initial value
+/// (backbone.hpp), the joint assignment (sweep_plan.hpp), the iteration (semi-analytic
+/// sweeps, Newton, or both), and the one validity test for every candidate. With `all`,
+/// every combination of the blocks' first branches is converged, the valid ones kept,
+/// duplicates removed (1e-3 rad in every joint) and sorted by clearance, largest first.
+
+#include "rrsim/kinematics/semi_analytic_solver.hpp"
+#include "rrsim/kinematics/validity.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rrsim {
+
+/// Which iteration runs from the analytic initial value.
+enum class IkMethod {
+  automatic,  ///< two Anderson-accelerated sweeps, then Newton steps: the fastest reliable
+  semi,       ///< the paper's pure sweeps until converged
+  newton,     ///< Newton alone (damped least squares) from the same initial value
+};
+
+/// Name as the command spells it: "auto", "semi", "newton".
+const char* to_string(IkMethod method);
+
+/// Options of solve_ik().
+struct IkOptions {
+  IkMethod method = IkMethod::automatic;
+  bool all = false;             ///< enumerate all branch combinations
+  int max_candidates = 64;      ///< with `all`, at most this many combinations
+  ConvergenceTolerance tolerance;
+  int max_iterations = 200;
+  bool record_history = false;  ///< keep the residual per iteration of the first candidate
+};
+
+/// One valid solution.
+struct IkSolution {
+  Eigen::VectorXd q;
+  ValidityReport report;
+  std::string branch;  ///< the first-sweep branch of each block, e.g. "position 2, orientation 1"
+  int iterations = 0;
+};
+
+/// Everything solve_ik() found.
+struct IkResult {
+  std::vector<IkSolution> solutions;  ///< valid, distinct, sorted by clearance (largest first)
+  std::string plan;                   ///< which joints synthesise which constraint
+  std::string method;                 ///< "semi-analytic", "newton", "semi-analytic+newton"
+  int iterations = 0;                 ///< of the first candidate
+  int candidates = 0;                 ///< candidates converged and tested
+  double solve_us = 0.0;              ///< wall time of the solve alone
+  std::vector<double> history;        ///< residual per iteration of the first candidate (when recorded)
+  std::string failure;                ///< when no solution: which constraint and the best residual
+  Eigen::VectorXd initial;            ///< the analytic initial value
+};
+
+/// Solves the scene's goal and passages from its start (zeros when it has none).
+IkResult solve_ik(const Scene& scene, const IkOptions& options = {});
+
+}  // namespace rrsim

@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// The Newton baseline: damped least squares on the stacked equations
+/// (constraint_equations.hpp). Each iteration takes the minimum-norm step
+///   dq = -J^T (J J^T + lambda^2 I)^(-1) r,   lambda^2 = damping * |r|^2,
+/// so the damping vanishes near the solution (quadratic convergence) and keeps the step
+/// bounded near singularities; the step is scaled so that no joint moves more than
+/// max_step, and the result is clamped to the joint limits. All buffers live in the
+/// workspace: no allocation per iteration.
+
+#include "rrsim/kinematics/constraint_equations.hpp"
+#include "rrsim/kinematics/solve_result.hpp"
+
+#include <Eigen/Cholesky>
+
+namespace rrsim {
+
+/// Options of the Newton solver.
+struct NewtonOptions {
+  int max_iterations = 100;
+  ConvergenceTolerance tolerance;
+  double damping = 1e-2;   ///< lambda^2 = damping |r|^2
+  double max_step = 0.35;  ///< radians per joint per iteration
+  bool record_history = false;
+};
+
+/// Preallocated buffers for one chain and one set of equations.
+struct NewtonWorkspace {
+  NewtonWorkspace(const Chain& chain, const ConstraintEquations& equations);
+
+  KinematicsWorkspace kinematics;
+  Eigen::VectorXd residual;
+  Eigen::MatrixXd jacobian;
+  Eigen::MatrixXd normal_matrix;
+  Eigen::VectorXd multipliers;
+  Eigen::VectorXd step;
+  Eigen::LLT<Eigen::MatrixXd> factor;
+};
+
+/// Largest metric and angular entries of a stacked residual (rows per constraint_equations.hpp).
+void residual_norms(const ConstraintEquations& equations, const Eigen::Ref<const Eigen::VectorXd>& r,
+                    double& position, double& orientation);
+
+/// Runs damped Newton from q0.
+SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equations, NewtonWorkspace& ws,
+                         const Eigen::Ref<const Eigen::VectorXd>& q0, const NewtonOptions& options = {});
+
+}  // namespace rrsim

@@ -1,0 +1,206 @@
+#include "rrsim/kinematics/constraint_equations.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <variant>
+
+namespace rrsim {
+namespace {
+
+Vec3 link_direction(const KinematicsWorkspace& ws, int link) { return ws.rotations[link].col(2); }
+
+/// The crossing of link L_M's line with the wall's mid-plane: x = p + lambda d.
+struct Crossing {
+  Vec3 x;
+  double lambda;
+  double n_dot_d;
+};
+
+Crossing crossing(const PassageEquations& eq, const KinematicsWorkspace& ws) {
+  const Vec3& p = ws.points[eq.link];
+  const Vec3 d = link_direction(ws, eq.link);
+  const Vec3& n = eq.wall->normal;
+  double n_dot_d = n.dot(d);
+  // A link lying in the wall's plane has no crossing; a tiny slope keeps the residual finite
+  // and large, so the solver turns the link towards the wall's normal.
+  if (std::abs(n_dot_d) < 1e-9) n_dot_d = std::copysign(1e-9, n_dot_d == 0.0 ? 1.0 : n_dot_d);
+  const double lambda = n.dot(eq.center - p) / n_dot_d;
+  return {p + lambda * d, lambda, n_dot_d};
+}
+
+void passage_residual(const PassageEquations& eq, const KinematicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> r) {
+  const Wall& wall = *eq.wall;
+  const Vec3& p = ws.points[eq.link];
+  const Vec3 d = link_direction(ws, eq.link);
+  switch (eq.model) {
+    case PassageModel::thick_hole:
+      r << wall.u.dot(p - eq.center), wall.v.dot(p - eq.center), wall.u.dot(d), wall.v.dot(d);
+      break;
+    case PassageModel::thin_hole: {
+      const Vec3 x = crossing(eq, ws).x;
+      r << wall.u.dot(x - eq.center), wall.v.dot(x - eq.center);
+      break;
+    }
+    case PassageModel::thick_gap:
+      r << wall.u.dot(p - eq.center), wall.u.dot(d);
+      break;
+    case PassageModel::thin_gap:
+      r << wall.u.dot(crossing(eq, ws).x - eq.center);
+      break;
+  }
+}
+
+/// Columns of one passage's block: joint j (0-based) moves p_M when j < M and d_M when j <= M-1
+/// in link terms, i.e. joints J1..J_(M-1) move the point and J1..J_M the direction.
+void passage_jacobian(const PassageEquations& eq, const KinematicsWorkspace& ws, int dof,
+                      Eigen::Ref<Eigen::MatrixXd> J) {
+  const Wall& wall = *eq.wall;
+  const int M = eq.link;
+  const Vec3& p = ws.points[M];
+  const Vec3 d = link_direction(ws, M);
+  J.setZero();
+  const Crossing cross = (eq.model == PassageModel::thin_hole || eq.model == PassageModel::thin_gap)
+                             ? crossing(eq, ws)
+                             : Crossing{p, 0.0, 1.0};
+  for (int j = 0; j < dof && j < M; ++j) {
+    const Vec3& w = ws.joint_axes[j];
+    const Vec3& o = ws.points[j + 1];
+    const Vec3 dp = j + 1 < M ? Vec3(w.cross(p - o)) : Vec3::Zero();  // J_M itself does not move p_M
+    const Vec3 dd = w.cross(d);
+    switch (eq.model) {
+      case PassageModel::thick_hole:
+        J.col(j) << wall.u.dot(dp), wall.v.dot(dp), wall.u.dot(dd), wall.v.dot(dd);
+        break;
+      case PassageModel::thick_gap:
+        J.col(j) << wall.u.dot(dp), wall.u.dot(dd);
+        break;
+      case PassageModel::thin_hole:
+      case PassageModel::thin_gap: {
+        const Vec3& n = wall.normal;
+        const double dlambda = (-n.dot(dp) - cross.lambda * n.dot(dd)) / cross.n_dot_d;
+        const Vec3 dx = dp + dlambda * d + cross.lambda * dd;
+        if (eq.model == PassageModel::thin_hole) J.col(j) << wall.u.dot(dx), wall.v.dot(dx);
+        else J.col(j) << wall.u.dot(dx);
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int PassageEquations::rows() const {
+  switch (model) {
+    case PassageModel::thick_hole: return 4;
+    case PassageModel::thin_hole: return 2;
+    case PassageModel::thick_gap: return 2;
+    case PassageModel::thin_gap: return 1;
+  }
+  return 0;
+}
+
+int ConstraintEquations::rows() const {
+  int n = (position ? 3 : 0) + (orientation ? 3 : 0);
+  for (const PassageEquations& p : passages) n += p.rows();
+  return n;
+}
+
+int ConstraintEquations::passage_row(std::size_t k) const {
+  int row = (position ? 3 : 0) + (orientation ? 3 : 0);
+  for (std::size_t i = 0; i < k; ++i) row += passages[i].rows();
+  return row;
+}
+
+void select_opening(PassageEquations& passage, std::size_t index, double link_radius) {
+  const Wall& wall = *passage.wall;
+  if (index >= wall.openings.size()) throw std::invalid_argument("select_opening: no opening " + std::to_string(index));
+  const Opening& opening = wall.openings[index];
+  passage.opening = index;
+  const bool thick = is_thick(wall, opening, link_radius);
+  if (opening.type == OpeningType::hole) {
+    passage.model = thick ? PassageModel::thick_hole : PassageModel::thin_hole;
+    passage.center = wall.center + opening.at.x() * wall.u + opening.at.y() * wall.v;
+  } else {
+    passage.model = thick ? PassageModel::thick_gap : PassageModel::thin_gap;
+    passage.center = wall.center + opening.at.x() * wall.u;
+  }
+}
+
+ConstraintEquations make_equations(const Scene& scene) {
+  ConstraintEquations eq;
+  if (scene.goal) {
+    eq.position = true;
+    eq.goal_position = scene.goal->position;
+    if (scene.goal->rotation) {
+      eq.orientation = true;
+      eq.goal_rotation = *scene.goal->rotation;
+    }
+  }
+  for (const Passage& passage : scene.passages) {
+    const auto* wall = std::get_if<Wall>(&scene.obstacles[passage.obstacle].shape);
+    if (wall == nullptr || wall->openings.empty()) continue;  // the loader only lets walls through
+    PassageEquations p;
+    p.link = passage.link;
+    p.obstacle = passage.obstacle;
+    p.wall = wall;
+    select_opening(p, 0, scene.robot.radius);
+    eq.passages.push_back(p);
+  }
+  return eq;
+}
+
+Vec3 rotation_log(const Eigen::Matrix3d& R) {
+  const Vec3 axis_sin(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sin(theta) axis
+  const double s = 0.5 * axis_sin.norm();
+  const double c = 0.5 * (R.trace() - 1.0);
+  const double theta = std::atan2(s, c);
+  if (theta < 1e-6) return 0.5 * axis_sin * (1.0 + theta * theta / 6.0);
+  if (M_PI - theta > 1e-6) return axis_sin * (theta / (2.0 * s));
+  // Near pi the skew part vanishes: the axis comes from the symmetric part, R + I = 2 a a^T (approximately).
+  const Eigen::Matrix3d B = 0.5 * (R + Eigen::Matrix3d::Identity());
+  int k = 0;
+  B.diagonal().maxCoeff(&k);
+  Vec3 axis = B.col(k) / std::sqrt(std::max(B(k, k), 1e-300));
+  if (axis.dot(axis_sin) < 0.0) axis = -axis;
+  return axis.normalized() * theta;
+}
+
+void evaluate_residual(const ConstraintEquations& equations, const KinematicsWorkspace& ws,
+                       Eigen::Ref<Eigen::VectorXd> r) {
+  int row = 0;
+  if (equations.position) {
+    r.segment<3>(row) = ws.tool.translation() - equations.goal_position;
+    row += 3;
+  }
+  if (equations.orientation) {
+    r.segment<3>(row) = rotation_log(ws.tool.linear() * equations.goal_rotation.transpose());
+    row += 3;
+  }
+  for (const PassageEquations& p : equations.passages) {
+    passage_residual(p, ws, r.segment(row, p.rows()));
+    row += p.rows();
+  }
+}
+
+void evaluate_jacobian(const ConstraintEquations& equations, const Chain& chain, const KinematicsWorkspace& ws,
+                       Eigen::Ref<Eigen::MatrixXd> J) {
+  const int n = chain.dof();
+  if (J.rows() != equations.rows() || J.cols() != n) throw std::invalid_argument("evaluate_jacobian: wrong size");
+  int row = 0;
+  const Vec3& tip = ws.tool.translation();
+  if (equations.position) {
+    for (int j = 0; j < n; ++j) J.block<3, 1>(row, j) = ws.joint_axes[j].cross(tip - ws.points[j + 1]);
+    row += 3;
+  }
+  if (equations.orientation) {
+    // d log(R R_g^T) = omega to first order; exact at the solution, which keeps Newton quadratic.
+    for (int j = 0; j < n; ++j) J.block<3, 1>(row, j) = ws.joint_axes[j];
+    row += 3;
+  }
+  for (const PassageEquations& p : equations.passages) {
+    passage_jacobian(p, ws, n, J.block(row, 0, p.rows(), n));
+    row += p.rows();
+  }
+}
+
+}  // namespace rrsim
