@@ -3,13 +3,29 @@
 #include "rrsim/kinematics/analytic/joint_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
 namespace rrsim {
 namespace {
 
-constexpr int kSamplesPerPiece = 96;
+constexpr int kSamplesPerPiece = 32;
+
+/// Bernstein weights and the bulge profile sin(pi s) at the piece's sample parameters.
+struct SampleTable {
+  std::array<std::array<double, 5>, kSamplesPerPiece + 1> w{};
+  SampleTable() {
+    for (int k = 0; k <= kSamplesPerPiece; ++k) {
+      const double t = static_cast<double>(k) / kSamplesPerPiece, r = 1.0 - t;
+      w[k] = {r * r * r, 3 * r * r * t, 3 * r * t * t, t * t * t, std::sin(M_PI * t)};
+    }
+  }
+};
+const SampleTable& samples() {
+  static const SampleTable table;
+  return table;
+}
 
 Vec3 unit_or(const Vec3& v, const Vec3& fallback) {
   const double n = v.norm();
@@ -27,16 +43,15 @@ struct Piece {
   Vec3 side;            // bulge direction
   double bulge = 0.0;
 
-  Vec3 at(double s) const {
-    const double r = 1.0 - s;
-    return r * r * r * p0 + 3 * r * r * s * p1 + 3 * r * s * s * p2 + s * s * s * p3 +
-           bulge * std::sin(M_PI * s) * side;
+  Vec3 sample(int k) const {
+    const auto& w = samples().w[k];
+    return w[0] * p0 + w[1] * p1 + w[2] * p2 + w[3] * p3 + bulge * w[4] * side;
   }
   double length() const {
     double total = 0.0;
     Vec3 last = p0;
     for (int k = 1; k <= kSamplesPerPiece; ++k) {
-      const Vec3 p = at(static_cast<double>(k) / kSamplesPerPiece);
+      const Vec3 p = sample(k);
       total += (p - last).norm();
       last = p;
     }
@@ -59,13 +74,32 @@ Piece make_piece(const BackboneKey& a, const BackboneKey& b, double wanted_lengt
   // Bulge towards where the tangents point away from the chord: the natural way the chain bends.
   const Vec3 lateral = (ta - tb) - (ta - tb).dot(along) * along;
   piece.side = lateral.norm() > 1e-6 ? Vec3(lateral.normalized()) : perpendicular(along);
-  if (piece.length() >= wanted_length) return piece;
-  double lo = 0.0, hi = std::max(wanted_length, 1e-3);
-  for (int iteration = 0; iteration < 40; ++iteration) {
-    piece.bulge = 0.5 * (lo + hi);
-    (piece.length() < wanted_length ? lo : hi) = piece.bulge;
+  double lo = 0.0, f_lo = piece.length() - wanted_length;
+  if (f_lo >= 0.0) return piece;
+  // The length grows monotonically with the bulge: bracket, then regula falsi (Illinois).
+  double hi = std::max(wanted_length, 1e-3), f_hi = 0.0;
+  piece.bulge = hi;
+  f_hi = piece.length() - wanted_length;
+  for (int doubling = 0; doubling < 20 && f_hi * f_lo > 0; ++doubling) {
+    hi *= 2;
+    piece.bulge = hi;
+    f_hi = piece.length() - wanted_length;
   }
-  piece.bulge = 0.5 * (lo + hi);
+  // An initial value needs the length to a tenth of a millimetre, not more.
+  for (int iteration = 0; iteration < 12 && hi - lo > 1e-6; ++iteration) {
+    piece.bulge = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+    const double f = piece.length() - wanted_length;
+    if (std::abs(f) < 1e-4) break;
+    if ((f < 0) == (f_lo < 0)) {
+      lo = piece.bulge;
+      f_lo = f;
+      f_hi *= 0.5;
+    } else {
+      hi = piece.bulge;
+      f_hi = f;
+      f_lo *= 0.5;
+    }
+  }
   return piece;
 }
 
@@ -143,17 +177,24 @@ BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& 
   BackboneCurve curve;
   curve.points.push_back(keys.front().position);
   curve.arc.push_back(0.0);
+  curve.planned_arc.assign(keys.back().point_index + 1, 0.0);
   for (std::size_t k = 1; k < keys.size(); ++k) {
     const BackboneKey& a = keys[k - 1];
     const BackboneKey& b = keys[k];
     double links = 0.0;
     for (int i = a.point_index; i < b.point_index; ++i) links += chain.lengths[i];
+    const double piece_start = curve.arc.back();
     // A one-link piece (a passage) is the straight link itself; longer ones hold chords, slightly shorter than arcs.
     const Piece piece = make_piece(a, b, b.point_index - a.point_index == 1 ? 0.0 : links * 1.02);
     for (int s = 1; s <= kSamplesPerPiece; ++s) {
-      const Vec3 p = piece.at(static_cast<double>(s) / kSamplesPerPiece);
+      const Vec3 p = piece.sample(s);
       curve.arc.push_back(curve.arc.back() + (p - curve.points.back()).norm());
       curve.points.push_back(p);
+    }
+    double along = 0.0;
+    for (int i = a.point_index; i < b.point_index; ++i) {
+      along += chain.lengths[i];
+      curve.planned_arc[i + 1] = piece_start + (curve.arc.back() - piece_start) * (links > 0 ? along / links : 1.0);
     }
   }
   return curve;
@@ -163,27 +204,35 @@ double lay_along_backbone(const Chain& chain, const BackboneCurve& curve, int la
                           KinematicsWorkspace& ws) {
   const int n = chain.dof();
   last_joint = std::min(last_joint, n - 1);
+  forward_kinematics(chain, ws, q);
+  // Frames are carried along joint by joint (one FK at the end, not one per joint).
+  Eigen::Matrix3d R = ws.rotations[0];  // R_WL(i), before joint i turns
+  Vec3 joint = ws.points[1];
   double arc = 0.0;
   double worst = 0.0;
   for (int i = 0; i <= last_joint; ++i) {
-    forward_kinematics(chain, ws, q);
-    const Vec3& joint = ws.points[i + 1];
-    const Vec3 axis = ws.joint_axes[i];
-    const Vec3 direction = ws.rotations[i + 1].col(2);
+    const Vec3 axis = R * axis_vector(chain.axes[i]);
+    const Eigen::Matrix3d R_turned = R * Eigen::AngleAxisd(q[i], axis_vector(chain.axes[i])).toRotationMatrix();
+    const Vec3 direction = R_turned.col(2);
     const double length = chain.lengths[i + 1];
     arc = project_forward(curve, joint, arc, 2.0 * length + 0.05);
     worst = std::max(worst, (curve.at(arc) - joint).norm());
-    const Vec3 target = point_at_distance(curve, joint, arc, std::max(length, 1e-6));
+    const bool planned = i + 2 < static_cast<int>(curve.planned_arc.size());
+    const Vec3 target = planned ? curve.at(curve.planned_arc[i + 2]) : point_at_distance(curve, joint, arc, std::max(length, 1e-6));
     double delta = 0.0;
     if (std::abs(axis.dot(direction)) < 0.99) {
       delta = analytic::rotation_onto(axis, direction, target - joint);
     } else if (i + 1 < n && length > 0.0) {
       // An R joint does not turn its link: aim the next joint's plane of motion at the point after.
       const Vec3 next_joint = joint + length * direction;
-      const Vec3 next_target = point_at_distance(curve, next_joint, project_forward(curve, next_joint, arc, 2.0 * length + 0.05),
-                                                 std::max(chain.lengths[std::min(i + 2, n)], 1e-6));
+      const double next_length = std::max(chain.lengths[i + 2], 1e-6);
+      const Vec3 next_target =
+          i + 3 < static_cast<int>(curve.planned_arc.size())
+              ? curve.at(curve.planned_arc[i + 3])
+              : point_at_distance(curve, next_joint, project_forward(curve, next_joint, arc, 2.0 * length + 0.05),
+                                  next_length);
       const Vec3 want = next_target - next_joint;
-      const Vec3 next_axis = ws.joint_axes[i + 1];
+      const Vec3 next_axis = R_turned * axis_vector(chain.axes[i + 1]);
       // Choose delta with Rot(axis, delta) next_axis perpendicular to `want`: a cos + b sin = 0.
       const Vec3 e = next_axis - axis * axis.dot(next_axis);
       const double a = e.dot(want), b = axis.cross(e).dot(want);
@@ -194,6 +243,8 @@ double lay_along_backbone(const Chain& chain, const BackboneCurve& curve, int la
       }
     }
     q[i] = std::clamp(q[i] + delta, chain.limits[i].lower, chain.limits[i].upper);
+    R = R * Eigen::AngleAxisd(q[i], axis_vector(chain.axes[i])).toRotationMatrix();
+    joint += length * R.col(2);
   }
   forward_kinematics(chain, ws, q);
   return worst;

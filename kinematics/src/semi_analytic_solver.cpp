@@ -129,6 +129,49 @@ bool solve_block(const Chain& chain, const ConstraintEquations& equations, const
   }
 }
 
+/// When a block has no exact branch: one damped least-squares step on the block's own
+/// equations with its joints and the redundant ones, so the sweep still makes progress.
+void fallback_step(const Chain& chain, const ConstraintEquations& equations, const SweepPlan& plan, std::size_t b,
+                   KinematicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
+  const SynthesisBlock& block = plan.blocks[b];
+  std::vector<int> joints(block.joints.begin(), block.joints.begin() + block.joint_count);
+  joints.insert(joints.end(), plan.free_joints.begin(), plan.free_joints.end());
+  forward_kinematics(chain, ws, q);
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J_full;
+  if (block.kind == BlockKind::position) {
+    const Vec3 point = plan.positioned_point == chain.dof() + 1 ? ws.tool.translation() : ws.points[plan.positioned_point];
+    r = point - positioned_target(plan, equations);
+    J_full.setZero(3, chain.dof());
+    for (int j = 0; j < chain.dof() && j + 1 < plan.positioned_point; ++j) {
+      J_full.col(j) = ws.joint_axes[j].cross(point - ws.points[j + 1]);
+    }
+  } else {
+    ConstraintEquations one;
+    if (block.kind == BlockKind::orientation) {
+      one.orientation = true;
+      one.goal_rotation = equations.goal_rotation;
+    } else {
+      one.passages.push_back(equations.passages[block.passage]);
+    }
+    r.resize(one.rows());
+    J_full.resize(one.rows(), chain.dof());
+    evaluate_residual(one, ws, r);
+    evaluate_jacobian(one, chain, ws, J_full);
+  }
+  Eigen::MatrixXd J(r.size(), static_cast<Eigen::Index>(joints.size()));
+  for (std::size_t c = 0; c < joints.size(); ++c) J.col(static_cast<Eigen::Index>(c)) = J_full.col(joints[c]);
+  Eigen::MatrixXd normal = J * J.transpose();
+  normal.diagonal().array() += 1e-2 * r.squaredNorm() + 1e-12;
+  Eigen::VectorXd step = -J.transpose() * normal.ldlt().solve(r);
+  const double largest = step.cwiseAbs().maxCoeff();
+  if (largest > 0.35) step *= 0.35 / largest;
+  for (std::size_t c = 0; c < joints.size(); ++c) {
+    const int j = joints[c];
+    q[j] = std::clamp(q[j] + step[static_cast<Eigen::Index>(c)], chain.limits[j].lower, chain.limits[j].upper);
+  }
+}
+
 double max_residual(const ConstraintEquations& equations, const Eigen::VectorXd& r, double& position, double& orientation) {
   residual_norms(equations, r, position, orientation);
   return std::max(position, orientation);
@@ -155,6 +198,7 @@ SweepReport sweep_once(const Chain& chain, const ConstraintEquations& equations,
     const int forced = b < branches.size() ? branches[b] : -1;
     if (!solve_block(chain, equations, plan, b, ws, q, forced, nullptr)) {
       if (report.blocks_without_branch++ == 0) report.first_failed_block = static_cast<int>(b);
+      fallback_step(chain, equations, plan, b, ws, q);
     }
   }
   return report;
@@ -198,10 +242,6 @@ SolveResult solve_semi_analytic(const Chain& chain, const ConstraintEquations& e
     ws.swept = result.q;
     const SweepReport report =
         sweep_once(chain, equations, plan, ws.kinematics, ws.swept, sweep == 0 ? options.first_branches : none);
-    if (report.blocks_without_branch == static_cast<int>(plan.blocks.size())) {
-      result.status = SolveStatus::singular;
-      return result;
-    }
     // Anderson mixing on the fixed point of q -> G(q): f = G(q) - q, combine the last `depth` steps.
     Eigen::VectorXd& f = ws.step;
     f = ws.swept - result.q;

@@ -170,6 +170,13 @@ SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, c
     plan.blocks = passage_blocks;
   }
   if (equations.orientation && n >= 6) plan.blocks.push_back({BlockKind::orientation, {n - 3, n - 2, n - 1, 0}, 3, -1});
+  std::vector<bool> in_block(n, false);
+  for (const SynthesisBlock& block : plan.blocks) {
+    for (int k = 0; k < block.joint_count; ++k) in_block[block.joints[k]] = true;
+  }
+  for (int j = 0; j < n; ++j) {
+    if (!in_block[j]) plan.free_joints.push_back(j);
+  }
   return plan;
 }
 

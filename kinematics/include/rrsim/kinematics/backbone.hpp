@@ -21,6 +21,9 @@ namespace rrsim {
 struct BackboneCurve {
   std::vector<Vec3> points;
   std::vector<double> arc;  ///< arc length at each point, arc[0] = 0
+  /// Planned arc length of each joint point (index into KinematicsWorkspace::points) up to the
+  /// last key: keys sit at their piece ends, joints between spread by their link lengths.
+  std::vector<double> planned_arc;
 
   double length() const { return arc.empty() ? 0.0 : arc.back(); }
   /// The point at arc length s (clamped to the curve).
@@ -44,8 +47,9 @@ std::vector<BackboneKey> backbone_keys(const Chain& chain, const ConstraintEquat
 BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& keys);
 
 /// Lays joints 0 .. last_joint (0-based) along `curve` from `q` (joints beyond are kept):
-/// each joint turns its link towards the curve point one link length ahead; a joint that
-/// turns about its own link (R) instead aims the next joint's plane at the point after.
+/// each joint turns its link towards the planned curve point of the next joint (so that a
+/// lag does not accumulate); a joint that turns about its own link (R) instead aims the
+/// next joint's plane of motion at the point after.
 /// Joint limits are respected. Returns the largest distance of a laid joint from the curve.
 double lay_along_backbone(const Chain& chain, const BackboneCurve& curve, int last_joint, Eigen::Ref<Eigen::VectorXd> q,
                           KinematicsWorkspace& ws);

@@ -36,6 +36,7 @@ struct SynthesisBlock {
 /// The blocks in sweep order and the positioned point.
 struct SweepPlan {
   std::vector<SynthesisBlock> blocks;
+  std::vector<int> free_joints;  ///< joints in no block: the redundant ones
   int positioned_point = 0;  ///< index into KinematicsWorkspace::points (or n + 1 for the tip)
   Vec3 offset_T = Vec3::Zero();  ///< tip minus positioned point, in the tool frame (constant for a wrist centre)
   bool wrist_centre = false;     ///< the wrist's axes meet at the positioned point
