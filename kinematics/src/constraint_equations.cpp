@@ -1,5 +1,7 @@
 #include "rrsim/kinematics/constraint_equations.hpp"
 
+#include "rrsim/geometry/clearance.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <variant>
@@ -87,7 +89,57 @@ void passage_jacobian(const PassageEquations& eq, const KinematicsWorkspace& ws,
   }
 }
 
+/// The closest point of link L to the contact's obstacle, and the unit direction away from it.
+void contact_geometry(const ContactEquations& c, const KinematicsWorkspace& ws, Vec3& point, Vec3& away,
+                      double& distance) {
+  const Segment link{ws.points[c.link], ws.points[c.link + 1]};
+  Vec3 other;
+  if (c.ball != nullptr) {
+    const SegmentDistance d = segment_point_distance(link, c.ball->center);
+    point = link.a + d.t * (link.b - link.a);
+    other = c.ball->center;
+  } else if (c.pillar->length) {
+    const Vec3 half = 0.5 * *c.pillar->length * c.pillar->direction;
+    const Segment axis{c.pillar->point - half, c.pillar->point + half};
+    const SegmentPairDistance d = segment_segment_distance(link, axis);
+    point = link.a + d.s * (link.b - link.a);
+    other = axis.a + d.t * (axis.b - axis.a);
+  } else {
+    const SegmentDistance d = segment_line_distance(link, c.pillar->point, c.pillar->direction);
+    point = link.a + d.t * (link.b - link.a);
+    other = c.pillar->point + c.pillar->direction * c.pillar->direction.dot(point - c.pillar->point);
+  }
+  distance = (point - other).norm();
+  away = distance > 1e-12 ? Vec3((point - other) / distance) : Vec3::UnitZ();
+}
+
 }  // namespace
+
+int ConstraintEquations::contact_row(std::size_t k) const {
+  int row = passage_row(passages.size());
+  return row + static_cast<int>(k);
+}
+
+bool add_contact(ConstraintEquations& equations, const Scene& scene, std::size_t obstacle, int link, double gap) {
+  for (const ContactEquations& c : equations.contacts) {
+    if (c.obstacle == obstacle && c.link == link) return false;
+  }
+  ContactEquations c;
+  c.obstacle = obstacle;
+  c.link = link;
+  const Obstacle& shape = scene.obstacles[obstacle].shape;
+  if (const auto* ball = std::get_if<Ball>(&shape)) {
+    c.ball = ball;
+    c.distance = scene.robot.radius + ball->radius + gap;
+  } else if (const auto* pillar = std::get_if<Pillar>(&shape)) {
+    c.pillar = pillar;
+    c.distance = scene.robot.radius + pillar->radius + gap;
+  } else {
+    return false;
+  }
+  equations.contacts.push_back(c);
+  return true;
+}
 
 int PassageEquations::rows() const {
   switch (model) {
@@ -102,7 +154,7 @@ int PassageEquations::rows() const {
 int ConstraintEquations::rows() const {
   int n = (position ? 3 : 0) + (orientation ? 3 : 0);
   for (const PassageEquations& p : passages) n += p.rows();
-  return n;
+  return n + static_cast<int>(contacts.size());
 }
 
 int ConstraintEquations::passage_row(std::size_t k) const {
@@ -180,6 +232,12 @@ void evaluate_residual(const ConstraintEquations& equations, const KinematicsWor
     passage_residual(p, ws, r.segment(row, p.rows()));
     row += p.rows();
   }
+  for (const ContactEquations& c : equations.contacts) {
+    Vec3 point, away;
+    double distance = 0.0;
+    contact_geometry(c, ws, point, away, distance);
+    r[row++] = distance - c.distance;
+  }
 }
 
 void evaluate_jacobian(const ConstraintEquations& equations, const Chain& chain, const KinematicsWorkspace& ws,
@@ -200,6 +258,15 @@ void evaluate_jacobian(const ConstraintEquations& equations, const Chain& chain,
   for (const PassageEquations& p : equations.passages) {
     passage_jacobian(p, ws, n, J.block(row, 0, p.rows(), n));
     row += p.rows();
+  }
+  for (const ContactEquations& c : equations.contacts) {
+    Vec3 point, away;
+    double distance = 0.0;
+    contact_geometry(c, ws, point, away, distance);
+    for (int j = 0; j < n; ++j) {
+      J(row, j) = j < c.link ? away.dot(ws.joint_axes[j].cross(point - ws.points[j + 1])) : 0.0;
+    }
+    ++row;
   }
 }
 

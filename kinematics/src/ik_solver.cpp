@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <sstream>
 
@@ -131,41 +132,71 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
 
   double best_residual = std::numeric_limits<double>::infinity();
   std::string best_problem;
-  for (const auto& branches : combinations) {
-    Candidate c = converge(scene, equations, plan, sweeps, newton, out.initial, branches, options);
-    ++out.candidates;
-    if (out.candidates == 1) {
-      out.iterations = c.result.iterations;
-      out.history = c.result.history;
+  auto note_failure = [&](double residual, const std::string& why) {
+    if (residual < best_residual || best_problem.empty()) {
+      best_residual = residual;
+      best_problem = why;
     }
-    const double residual = std::max(c.result.position_residual, c.result.orientation_residual);
-    if (c.result.status != SolveStatus::converged) {
-      if (residual < best_residual) {
-        best_residual = residual;
+  };
+  // A ball or pillar that a candidate touches becomes a contact limit (II.B.1-2), kept at a
+  // quarter of the link radius beyond touching; the candidate is converged again from where it is.
+  const double contact_gap = std::max(scene.solver.margin, 0.0) + 0.25 * chain.radius;
+  constexpr int kContactRounds = 4;
+  for (const auto& branches : combinations) {
+    ConstraintEquations eq = equations;
+    Eigen::VectorXd q_start = out.initial;
+    for (int round = 0; round < kContactRounds; ++round) {
+      SweepPlan round_plan = plan;
+      std::vector<int> round_branches = branches;
+      std::optional<SweepWorkspace> round_sweeps;
+      std::optional<NewtonWorkspace> round_newton;
+      if (round > 0) {
+        forward_kinematics(chain, ws, q_start);
+        round_plan = plan_sweep(chain, eq, ws);
+        round_branches.clear();
+        round_sweeps.emplace(chain, eq);
+        round_newton.emplace(chain, eq);
+      }
+      Candidate c = converge(scene, eq, round_plan, round > 0 ? *round_sweeps : sweeps,
+                             round > 0 ? *round_newton : newton, q_start, round_branches, options);
+      ++out.candidates;
+      if (out.candidates == 1) {
+        out.iterations = c.result.iterations;
+        out.history = c.result.history;
+      }
+      const double residual = std::max(c.result.position_residual, c.result.orientation_residual);
+      if (c.result.status != SolveStatus::converged) {
         std::ostringstream why;
         why.precision(3);
         why << "the equations did not converge (" << to_string(c.result.status) << "): best residual "
             << c.result.position_residual << " m, " << c.result.orientation_residual << " rad";
-        best_problem = why.str();
+        note_failure(residual, why.str());
+        break;
       }
-      continue;
-    }
-    IkSolution solution;
-    solution.q = c.result.q;
-    solution.report = check_configuration(scene, ws, c.result.q);
-    solution.iterations = c.result.iterations;
-    solution.branch = branch_text(plan, c.branches);
-    if (!solution.report.valid) {
-      if (best_residual > 0.0 || best_problem.empty()) {
-        best_residual = 0.0;
-        best_problem = "converged, but not valid: " + solution.report.problems.front();
+      IkSolution solution;
+      solution.q = c.result.q;
+      solution.report = check_configuration(scene, ws, c.result.q);
+      solution.iterations = c.result.iterations;
+      solution.branch = branch_text(plan, branches);
+      if (solution.report.valid) {
+        const bool duplicate = std::any_of(out.solutions.begin(), out.solutions.end(),
+                                           [&](const IkSolution& s) { return same_configuration(s.q, solution.q); });
+        if (!duplicate) out.solutions.push_back(std::move(solution));
+        break;
       }
-      continue;
+      bool added = false;
+      for (const ObstacleClearance& o : solution.report.obstacles) {
+        if (o.clearance < scene.solver.margin) added |= add_contact(eq, scene, o.obstacle, o.link, contact_gap);
+      }
+      if (!added) {
+        note_failure(0.0, "converged, but not valid: " + solution.report.problems.front());
+        break;
+      }
+      note_failure(0.0, "converged, but not valid after " + std::to_string(round + 1) +
+                            " contact rounds: " + solution.report.problems.front());
+      q_start = c.result.q;
     }
-    const bool duplicate = std::any_of(out.solutions.begin(), out.solutions.end(),
-                                       [&](const IkSolution& s) { return same_configuration(s.q, solution.q); });
-    if (!duplicate) out.solutions.push_back(std::move(solution));
-    if (!options.all) break;
+    if (!options.all && !out.solutions.empty()) break;
   }
   std::stable_sort(out.solutions.begin(), out.solutions.end(), [](const IkSolution& a, const IkSolution& b) {
     return a.report.min_clearance > b.report.min_clearance;

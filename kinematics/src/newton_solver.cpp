@@ -44,6 +44,7 @@ void residual_norms(const ConstraintEquations& equations, const Eigen::Ref<const
     if (metric_rows < p.rows()) orientation = std::max(orientation, r.segment(row + metric_rows, p.rows() - metric_rows).norm());
     row += p.rows();
   }
+  for (std::size_t c = 0; c < equations.contacts.size(); ++c) position = std::max(position, std::abs(r[row++]));
 }
 
 SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equations, NewtonWorkspace& ws,

@@ -77,6 +77,21 @@ bool solve_block(const Chain& chain, const ConstraintEquations& equations, const
       for (int a = 0; a < 3; ++a) apply(q, J[a], list[k].delta[a]);
       return true;
     }
+    case BlockKind::contact: {
+      const ContactEquations& c = equations.contacts[block.contact];
+      const analytic::LinkLine link = link_line(chain, ws, c.link);
+      const auto list = c.ball ? analytic::ball_contact(joint_line(ws, J[0]), link, c.ball->center, c.distance)
+                               : analytic::pillar_contact(joint_line(ws, J[0]), link, c.pillar->point,
+                                                          c.pillar->direction, c.distance);
+      if (count) {
+        *count = list.size();
+        return !list.empty();
+      }
+      const int k = choose(list, forced, [](double d) { return std::abs(d); });
+      if (k < 0) return false;
+      apply(q, J[0], list[k]);
+      return true;
+    }
     default: break;
   }
   const PassageEquations& p = equations.passages[block.passage];
@@ -151,6 +166,8 @@ void fallback_step(const Chain& chain, const ConstraintEquations& equations, con
     if (block.kind == BlockKind::orientation) {
       one.orientation = true;
       one.goal_rotation = equations.goal_rotation;
+    } else if (block.kind == BlockKind::contact) {
+      one.contacts.push_back(equations.contacts[block.contact]);
     } else {
       one.passages.push_back(equations.passages[block.passage]);
     }

@@ -49,6 +49,7 @@ const char* to_string(BlockKind kind) {
     case BlockKind::thin_hole: return "thin_hole";
     case BlockKind::thick_gap: return "thick_gap";
     case BlockKind::thin_gap: return "thin_gap";
+    case BlockKind::contact: return "contact";
     case BlockKind::position: return "position";
     case BlockKind::orientation: return "orientation";
   }
@@ -138,6 +139,20 @@ SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, c
     passage_blocks.push_back(block);
   }
 
+  for (std::size_t c = 0; c < equations.contacts.size(); ++c) {
+    const ContactEquations& contact = equations.contacts[c];
+    const Vec3 middle = 0.5 * (ws.points[contact.link] + ws.points[contact.link + 1]);
+    const int k = nearest_free(used, contact.link, 0.02, [&](int j) { return point_leverage(ws, j, middle, Vec3::Zero()); });
+    if (k < 0) continue;  // the Newton finish still sees the contact's equation
+    used[k] = true;
+    SynthesisBlock block;
+    block.kind = BlockKind::contact;
+    block.joints = {k, 0, 0, 0};
+    block.joint_count = 1;
+    block.contact = static_cast<int>(c);
+    passage_blocks.push_back(block);
+  }
+
   // Position: the best-conditioned triple, greedily (largest lever, then area, then volume).
   if (equations.position) {
     std::array<int, 3> chosen{-1, -1, -1};
@@ -192,6 +207,10 @@ std::string describe(const SweepPlan& plan, const ConstraintEquations& equations
     if (block.passage >= 0) {
       const PassageEquations& p = equations.passages[block.passage];
       out << " " << scene.obstacles[p.obstacle].name << " by L" << p.link;
+    }
+    if (block.contact >= 0) {
+      const ContactEquations& c = equations.contacts[block.contact];
+      out << " " << scene.obstacles[c.obstacle].name << " by L" << c.link;
     }
     out << " (";
     for (int k = 0; k < block.joint_count; ++k) out << (k ? ", J" : "J") << block.joints[k] + 1;

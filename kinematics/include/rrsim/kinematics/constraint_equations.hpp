@@ -15,6 +15,10 @@
 ///                                J_M on the gap's centre plane and L_M parallel to it
 /// - thin gap (1 row, m):         u.(x - o), the crossing on the gap's centre line
 ///
+/// - contact (1 row, m):          dist(L, ball centre or pillar axis) - D, the paper's contact
+///                                limit (II.B.1-2) with D = link radius + obstacle radius + gap;
+///                                added only for a ball or pillar that a candidate touched
+///
 /// Which side of the wall J_M and J_(M+1) lie on is not an equation: the validity test decides.
 
 #include "rrsim/kinematics/forward_kinematics.hpp"
@@ -38,6 +42,15 @@ struct PassageEquations {
   int rows() const;
 };
 
+/// A contact limit: link `link` kept at `distance` from a ball's centre or a pillar's axis.
+struct ContactEquations {
+  std::size_t obstacle = 0;
+  int link = 0;
+  double distance = 0.0;
+  const Ball* ball = nullptr;      ///< one of ball and pillar is set
+  const Pillar* pillar = nullptr;
+};
+
 /// All equations of a problem. Build with make_equations(); rows() is their total count.
 struct ConstraintEquations {
   bool position = false;
@@ -45,8 +58,11 @@ struct ConstraintEquations {
   Vec3 goal_position = Vec3::Zero();
   Eigen::Matrix3d goal_rotation = Eigen::Matrix3d::Identity();
   std::vector<PassageEquations> passages;
+  std::vector<ContactEquations> contacts;
 
   int rows() const;
+  /// First row of contact k in the stacked vector.
+  int contact_row(std::size_t k) const;
   /// First row of passage k in the stacked vector.
   int passage_row(std::size_t k) const;
 };
@@ -54,6 +70,10 @@ struct ConstraintEquations {
 /// Rows for the scene's goal and passages, each passage through its wall's first opening
 /// (choose another with select_opening()). `scene` must outlive the result.
 ConstraintEquations make_equations(const Scene& scene);
+
+/// Adds the contact limit of `link` with ball or pillar `obstacle` at clearance `gap` beyond touching.
+/// Returns false (and adds nothing) for a wall or a contact already present.
+bool add_contact(ConstraintEquations& equations, const Scene& scene, std::size_t obstacle, int link, double gap);
 
 /// Points a passage at opening `index` of its wall, updating its model and centre.
 void select_opening(PassageEquations& passage, std::size_t index, double link_radius);

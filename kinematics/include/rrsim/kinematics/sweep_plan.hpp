@@ -3,6 +3,7 @@
 /// Which joints synthesise which constraint (the paper's Phi_1 .. Phi_4), chosen by the
 /// joints' world axes at the current configuration rather than by joint type:
 /// - orientation: the last three joints (a wrist; their axes usually meet in a point);
+/// - each contact limit with a ball or pillar: the nearest free joint before its link;
 /// - each passage, base to tip: the joint at the passage link's start (J_M) and the nearest
 ///   free joints before it that move the link the way its equations need;
 /// - position: three free joints whose 3 x 3 Jacobian of the positioned point (the wrist
@@ -18,19 +19,20 @@
 namespace rrsim {
 
 /// The kind of one analytic synthesis.
-enum class BlockKind { thick_hole, thin_hole, thick_gap, thin_gap, position, orientation };
+enum class BlockKind { thick_hole, thin_hole, thick_gap, thin_gap, contact, position, orientation };
 
 /// Lower-case name of a block kind.
 const char* to_string(BlockKind kind);
 
 /// One analytic synthesis and its joints (0-based), in the order its sub-solver names them:
-/// thick hole (i, j, k, m); thin hole and thick gap (k, m); thin gap (k); position (i, j, k);
+/// thick hole (i, j, k, m); thin hole and thick gap (k, m); thin gap and contact (k); position (i, j, k);
 /// orientation (the three wrist joints).
 struct SynthesisBlock {
   BlockKind kind = BlockKind::position;
   std::array<int, 4> joints{};
   int joint_count = 0;
-  int passage = -1;  ///< index into ConstraintEquations::passages, -1 for pose blocks
+  int passage = -1;  ///< index into ConstraintEquations::passages, -1 for other blocks
+  int contact = -1;  ///< index into ConstraintEquations::contacts, -1 for other blocks
 };
 
 /// The blocks in sweep order and the positioned point.
