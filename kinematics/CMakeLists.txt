@@ -14,4 +14,5 @@ rrsim_add_layer(kinematics
     src/analytic/joint_geometry.cpp
     src/analytic/obstacle_constraints.cpp
     src/analytic/position_orientation.cpp
+    src/scene_generator.cpp
   PUBLIC_DEPENDS rrsim::geometry)

@@ -14,3 +14,7 @@ rrsim_add_test(solver_tests
     newton_solver_test.cpp
   LIBS rrsim::import)
 add_subdirectory(analytic)
+rrsim_add_test(scene_generator_tests
+  SOURCES
+    scene_generator_test.cpp
+  LIBS rrsim::import rrsim::export)
