@@ -1,5 +1,9 @@
 rrsim_add_layer(geometry
   SOURCES
     src/obstacles.cpp
-    src/clearance.cpp
+    src/segment_distance.cpp
+    src/ball_distance.cpp
+    src/pillar_distance.cpp
+    src/wall_distance.cpp
+    src/obstacle_distance.cpp
   PUBLIC_DEPENDS Eigen3::Eigen)

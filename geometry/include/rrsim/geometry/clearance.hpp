@@ -9,7 +9,8 @@
 ///
 /// Balls and pillars are in closed form. Walls use the exact point signed distance
 /// of the slab-minus-openings prism, minimised along the segment by a Lipschitz
-/// branch-and-bound (the signed distance is 1-Lipschitz in the point), which is
+/// branch-and-bound (the signed distance is 1-Lipschitz in the point), tightened by
+/// chord bounds of its concave parts (geometry/src/wall_distance.cpp), which is
 /// proven to be within `tolerance` of the true minimum.
 
 #include "rrsim/geometry/obstacles.hpp"
@@ -31,7 +32,9 @@ double signed_distance(const Vec3& p_W, const Pillar& pillar);
 double signed_distance(const Vec3& p_W, const Wall& wall);
 double signed_distance(const Vec3& p_W, const Obstacle& obstacle);
 
-/// Minimum signed distance from a segment to each solid.
+/// Minimum signed distance from a segment to each solid. For walls the distance returned is
+/// attained at t and exceeds the true minimum by at most `tolerance` (and rounding, ~1e-15 L);
+/// throws std::invalid_argument when the tolerance is negative or NaN.
 SegmentDistance signed_distance(const Segment& segment, const Ball& ball);
 SegmentDistance signed_distance(const Segment& segment, const Pillar& pillar);
 SegmentDistance signed_distance(const Segment& segment, const Wall& wall,
@@ -39,8 +42,11 @@ SegmentDistance signed_distance(const Segment& segment, const Wall& wall,
 SegmentDistance signed_distance(const Segment& segment, const Obstacle& obstacle,
                                 double tolerance = kDistanceTolerance);
 
-/// Whether the segment keeps a signed distance of at least `bound` from the solid.
-/// Decides exactly, stopping as soon as the answer is proven (cheaper than the distance).
+/// Whether the segment keeps a signed distance of at least `bound` from the solid, up to
+/// kDistanceTolerance in favour of keeping: true iff the minimum is >= bound - kDistanceTolerance
+/// (so a touching configuration computed with rounding error keeps a bound of 0, and
+/// `signed_distance(...).distance >= bound` implies true). Decides exactly, stopping as soon as
+/// the answer is proven (cheaper than the distance). Throws std::invalid_argument for a NaN bound.
 bool keeps_distance(const Segment& segment, const Obstacle& obstacle, double bound);
 
 /// Closest distance between two segments (closed form) and the parameters of the closest points.

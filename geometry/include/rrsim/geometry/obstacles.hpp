@@ -82,7 +82,9 @@ enum class ElementaryType { ball, pillar, thin_gap, thick_gap, thin_hole, thick_
 
 /// Builds a wall frame from a normal and an "up" hint (projected into the plane);
 /// with no hint, up is world z, or world x for a horizontal wall (|n_z| >= 0.9).
-/// Throws std::invalid_argument when the normal is zero or up is parallel to it.
+/// Throws std::invalid_argument (naming the value) when the centre is not finite, the normal or
+/// up is zero or not finite, up is parallel to the normal, the thickness is negative or the size
+/// not positive.
 Wall make_wall(const Vec3& center, const Vec3& normal, const std::optional<Vec3>& up_hint,
                double thickness, const Vec2& size, std::vector<Opening> openings,
                WallModel model = WallModel::automatic);
@@ -96,7 +98,8 @@ Vec3 wall_coordinates(const Wall& wall, const Vec3& p_W);
 /// link can pass with is under 45 degrees.
 bool is_thick(const Wall& wall, const Opening& opening, double link_radius);
 
-/// Elementary type of an obstacle (for walls: of one of its openings).
+/// Elementary type of an obstacle (for walls: of one of its openings; throws std::out_of_range
+/// when the wall has no opening of that index).
 ElementaryType elementary_type(const Obstacle& obstacle, double link_radius, std::size_t opening = 0);
 
 /// Lower-case name of an elementary type ("thick_hole", ...).

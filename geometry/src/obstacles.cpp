@@ -1,0 +1,140 @@
+/// @file
+/// Wall frames, wall coordinates and the elementary type of each obstacle.
+
+#include "rrsim/geometry/obstacles.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace rrsim {
+namespace {
+
+// Below this sine between up and the normal the projected up has no reliable direction.
+constexpr double kParallelSine = 1e-9;
+
+std::string format_vector(const Vec3& v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << '[' << v.x() << ", " << v.y() << ", " << v.z() << ']';
+  return out.str();
+}
+
+std::string format_vector(const Vec2& v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << '[' << v.x() << ", " << v.y() << ']';
+  return out.str();
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+Wall make_wall(const Vec3& center, const Vec3& normal, const std::optional<Vec3>& up_hint,
+               double thickness, const Vec2& size, std::vector<Opening> openings, WallModel model) {
+  const double normal_length = normal.norm();
+  if (!std::isfinite(normal_length) || normal_length == 0.0) {
+    throw std::invalid_argument("make_wall: the normal must be finite and non-zero, got " +
+                                format_vector(normal));
+  }
+  if (!std::isfinite(thickness) || thickness < 0.0) {
+    throw std::invalid_argument("make_wall: the thickness must be finite and >= 0 m, got " +
+                                format_number(thickness));
+  }
+  if (!size.allFinite() || !(size.x() > 0.0 && size.y() > 0.0)) {
+    throw std::invalid_argument("make_wall: the size must be finite and > 0 m, got " +
+                                format_vector(size));
+  }
+  if (!center.allFinite()) {
+    throw std::invalid_argument("make_wall: the center must be finite, got " +
+                                format_vector(center));
+  }
+  const Vec3 n = normal / normal_length;
+  const Vec3 up = up_hint ? *up_hint : (std::abs(n.z()) >= 0.9 ? Vec3::UnitX() : Vec3::UnitZ());
+  const double up_length = up.norm();
+  if (!std::isfinite(up_length) || up_length == 0.0) {
+    throw std::invalid_argument("make_wall: the up direction must be finite and non-zero, got " +
+                                format_vector(up));
+  }
+  const Vec3 in_plane = up / up_length - n * (up.dot(n) / up_length);
+  const double sine = in_plane.norm();
+  if (sine <= kParallelSine) {
+    throw std::invalid_argument("make_wall: the up direction " + format_vector(up) +
+                                " is parallel to the normal " + format_vector(normal));
+  }
+  // Projecting once more removes the normal component that cancellation leaves in a steep up.
+  const Vec3 v = in_plane / sine;
+  Wall wall;
+  wall.center = center;
+  wall.normal = n;
+  wall.v = (v - n * v.dot(n)).normalized();
+  wall.u = wall.v.cross(n);
+  wall.thickness = thickness;
+  wall.size = size;
+  wall.openings = std::move(openings);
+  wall.model = model;
+  return wall;
+}
+
+Vec3 wall_coordinates(const Wall& wall, const Vec3& p_W) {
+  const Vec3 r = p_W - wall.center;
+  return {wall.u.dot(r), wall.v.dot(r), wall.normal.dot(r)};
+}
+
+bool is_thick(const Wall& wall, const Opening& opening, double link_radius) {
+  switch (wall.model) {
+    case WallModel::thin:
+      return false;
+    case WallModel::thick:
+      return true;
+    case WallModel::automatic:
+      break;
+  }
+  // A link through the opening tilts at most atan(2 (half_width - link_radius) / thickness).
+  return wall.thickness > 2.0 * (opening.half_width - link_radius);
+}
+
+ElementaryType elementary_type(const Obstacle& obstacle, double link_radius, std::size_t opening) {
+  if (std::holds_alternative<Ball>(obstacle)) return ElementaryType::ball;
+  if (std::holds_alternative<Pillar>(obstacle)) return ElementaryType::pillar;
+  const Wall& wall = std::get<Wall>(obstacle);
+  if (opening >= wall.openings.size()) {
+    throw std::out_of_range("elementary_type: opening index " + std::to_string(opening) +
+                            " out of range for a wall with " +
+                            std::to_string(wall.openings.size()) + " openings");
+  }
+  const Opening& o = wall.openings[opening];
+  const bool thick = is_thick(wall, o, link_radius);
+  if (o.type == OpeningType::hole)
+    return thick ? ElementaryType::thick_hole : ElementaryType::thin_hole;
+  return thick ? ElementaryType::thick_gap : ElementaryType::thin_gap;
+}
+
+const char* to_string(ElementaryType type) {
+  switch (type) {
+    case ElementaryType::ball:
+      return "ball";
+    case ElementaryType::pillar:
+      return "pillar";
+    case ElementaryType::thin_gap:
+      return "thin_gap";
+    case ElementaryType::thick_gap:
+      return "thick_gap";
+    case ElementaryType::thin_hole:
+      return "thin_hole";
+    case ElementaryType::thick_hole:
+      return "thick_hole";
+  }
+  return "unknown";
+}
+
+}  // namespace rrsim
