@@ -26,6 +26,9 @@ Eigen::VectorXd initial_value(const Scene& scene, const ConstraintEquations& equ
   return q;
 }
 
+/// How many other position triples the pure sweeps try before giving up.
+constexpr int kPositionAlternatives = 6;
+
 struct Candidate {
   SolveResult result;
   std::vector<int> branches;
@@ -45,11 +48,21 @@ Candidate converge(const Scene& scene, const ConstraintEquations& equations, con
   newton_options.max_iterations = options.max_iterations;
   newton_options.record_history = options.record_history;
   switch (options.method) {
-    case IkMethod::semi:
+    case IkMethod::semi: {
       sweep_options.anderson_depth = 0;
       sweep_options.max_sweeps = options.max_iterations;
       c.result = solve_semi_analytic(scene.robot, equations, plan, sweeps, q0, sweep_options);
+      // The paper's Fig. 10: when the sweeps do not converge, change the position joints and sweep again.
+      for (int choice = 1; choice <= kPositionAlternatives && c.result.status != SolveStatus::converged; ++choice) {
+        forward_kinematics(scene.robot, sweeps.kinematics, q0);
+        const SweepPlan other = plan_sweep(scene.robot, equations, sweeps.kinematics, choice);
+        if (!other.failure.empty()) break;
+        SolveResult retry = solve_semi_analytic(scene.robot, equations, other, sweeps, q0, sweep_options);
+        retry.iterations += c.result.iterations;
+        c.result = std::move(retry);
+      }
       break;
+    }
     case IkMethod::newton:
       c.result = solve_newton(scene.robot, equations, newton, q0, newton_options);
       break;

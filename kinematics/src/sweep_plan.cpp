@@ -56,7 +56,8 @@ const char* to_string(BlockKind kind) {
   return "unknown";
 }
 
-SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, const KinematicsWorkspace& ws) {
+SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, const KinematicsWorkspace& ws,
+                     int position_choice) {
   SweepPlan plan;
   const int n = chain.dof();
   std::vector<bool> used(n, false);
@@ -153,36 +154,80 @@ SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, c
     passage_blocks.push_back(block);
   }
 
-  // Position: the best-conditioned triple, greedily (largest lever, then area, then volume).
+  plan.blocks = passage_blocks;
+  // Position: three free joints, the most distal first, each kept only when it adds a direction the
+  // others lack. Distal joints move fewer of the links already threaded, so the sweeps stay nearly
+  // triangular (a block disturbs only the blocks before it in the chain) and converge fast. When no
+  // such triple exists, the greedy best-conditioned one (largest lever, then area, then volume).
   if (equations.position) {
+    auto column_of = [&](int j) { return Vec3(ws.joint_axes[j].cross(p_positioned - ws.points[j + 1])); };
+    auto independence = [](const std::array<Vec3, 3>& column, int found, const Vec3& c) {
+      const double lever = c.norm();
+      if (lever < 0.02) return 0.0;
+      if (found == 0) return 1.0;
+      if (found == 1) return column[0].cross(c).norm() / (column[0].norm() * lever);
+      const Vec3 normal = column[0].cross(column[1]);
+      return std::abs(normal.dot(c)) / (normal.norm() * lever);
+    };
     std::array<int, 3> chosen{-1, -1, -1};
     std::array<Vec3, 3> column;
-    for (int slot = 0; slot < 3; ++slot) {
-      double best = 1e-6;
+    int found = 0;
+    if (position_choice == 0) {
+      for (int j = position_limit - 1; j >= 0 && found < 3; --j) {
+        if (used[j] || independence(column, found, column_of(j)) < 0.15) continue;
+        column[found] = column_of(j);
+        chosen[found++] = j;
+      }
+    } else {
+      // The position_choice-th best triple by normalised volume |c1 . (c2 x c3)| / (|c1| |c2| |c3|).
+      std::vector<std::pair<double, std::array<int, 3>>> ranked;
+      std::vector<int> free;
       for (int j = 0; j < position_limit; ++j) {
-        if (used[j]) continue;
-        const Vec3 c = ws.joint_axes[j].cross(p_positioned - ws.points[j + 1]);
-        const double score = slot == 0 ? c.norm()
-                           : slot == 1 ? column[0].cross(c).norm()
-                                       : std::abs(column[0].cross(column[1]).dot(c));
-        if (score > best) {
-          best = score;
-          chosen[slot] = j;
-          column[slot] = c;
+        if (!used[j] && column_of(j).norm() >= 0.02) free.push_back(j);
+      }
+      for (std::size_t a = 0; a < free.size(); ++a) {
+        for (std::size_t b = a + 1; b < free.size(); ++b) {
+          for (std::size_t c = b + 1; c < free.size(); ++c) {
+            const Vec3 x = column_of(free[a]), y = column_of(free[b]), z = column_of(free[c]);
+            ranked.push_back({std::abs(x.dot(y.cross(z))) / (x.norm() * y.norm() * z.norm()), {free[a], free[b], free[c]}});
+          }
         }
       }
-      if (chosen[slot] < 0) break;
-      used[chosen[slot]] = true;
+      std::sort(ranked.begin(), ranked.end(), [](const auto& l, const auto& r) { return l.first > r.first; });
+      if (position_choice <= static_cast<int>(ranked.size()) && ranked[position_choice - 1].first > 0.05) {
+        chosen = ranked[position_choice - 1].second;
+        found = 3;
+      } else {
+        found = 3;  // no such alternative: say so rather than fall back to a plan already tried
+        plan.failure = "no alternative position joints";
+        return plan;
+      }
     }
-    if (chosen[2] < 0) {
+    for (int slot = 0; found < 3 && slot < 3; ++slot) {
+      if (slot == 0) found = 0;
+      double best = 1e-9;
+      int pick = -1;
+      for (int j = 0; j < position_limit; ++j) {
+        if (used[j] || std::find(chosen.begin(), chosen.begin() + slot, j) != chosen.begin() + slot) continue;
+        const Vec3 c = column_of(j);
+        const double score = independence(column, slot, c) * c.norm();
+        if (score > best) {
+          best = score;
+          pick = j;
+        }
+      }
+      if (pick < 0) break;
+      chosen[slot] = pick;
+      column[slot] = column_of(pick);
+      found = slot + 1;
+    }
+    if (found < 3) {
       plan.failure = "no three free joints can move the " + std::string(plan.wrist_centre ? "wrist centre" : "tool tip");
     } else {
+      for (int j : chosen) used[j] = true;
       std::sort(chosen.begin(), chosen.end());
-      plan.blocks.insert(plan.blocks.end(), passage_blocks.begin(), passage_blocks.end());
       plan.blocks.push_back({BlockKind::position, {chosen[0], chosen[1], chosen[2], 0}, 3, -1});
     }
-  } else {
-    plan.blocks = passage_blocks;
   }
   if (equations.orientation && n >= 6) plan.blocks.push_back({BlockKind::orientation, {n - 3, n - 2, n - 1, 0}, 3, -1});
   std::vector<bool> in_block(n, false);

@@ -46,8 +46,11 @@ struct SweepPlan {
 };
 
 /// Makes the plan at the configuration in `ws` (FK done). Throws nothing; `failure` says
-/// what is missing (e.g. too few free joints before a passage).
-SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, const KinematicsWorkspace& ws);
+/// what is missing (e.g. too few free joints before a passage). `position_choice` 0 takes the
+/// most distal independent triple for the position; k > 0 the k-th best conditioned triple of
+/// free joints (the paper's Fig. 10: change the combination when the sweeps do not converge).
+SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, const KinematicsWorkspace& ws,
+                     int position_choice = 0);
 
 /// The target of the positioned point for the goal: p_goal - R_goal offset_T.
 Vec3 positioned_target(const SweepPlan& plan, const ConstraintEquations& equations);
