@@ -3,3 +3,18 @@ find_package(benchmark REQUIRED)
 add_executable(rrsim_bench_foundation foundation_bench.cpp)
 target_link_libraries(rrsim_bench_foundation PRIVATE rrsim::import benchmark::benchmark rrsim_warnings)
 target_compile_definitions(rrsim_bench_foundation PRIVATE RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Peers of the benchmarks: orocos KDL's LMA and NR_JL on rrsim chains (kdl_peer.hpp), reused by
+# the benchmark programs; rrsim_kdl_peer_check checks the adapter and prints KDL's numbers.
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  add_library(rrsim_bench_peers STATIC kdl_peer.cpp)
+  target_include_directories(rrsim_bench_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(rrsim_bench_peers PUBLIC rrsim::kinematics PRIVATE ${orocos_kdl_LIBRARIES} rrsim_warnings)
+
+  add_executable(rrsim_kdl_peer_check kdl_peer_check.cpp)
+  target_link_libraries(rrsim_kdl_peer_check PRIVATE rrsim_bench_peers rrsim::import rrsim_warnings)
+  target_compile_definitions(rrsim_kdl_peer_check PRIVATE RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "orocos KDL not found (liborocos-kdl-dev): the KDL peers of the benchmarks are left out")
+endif()
