@@ -25,6 +25,20 @@ foreach(stem paper12 paper14 six)
                    --perturb 40 --seed 7)
 endforeach()
 
+# Every solution `rrsim solve` writes passes the independent checker, for each method.
+foreach(stem paper12 paper14 six)
+  foreach(method auto newton)
+    add_test(NAME cli.solve_passes_rrcheck.${stem}.${method}
+             COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/solutions_pass_rrcheck.py
+                     --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                     --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml -- --method ${method} --all)
+  endforeach()
+endforeach()
+add_test(NAME cli.solve_passes_rrcheck.paper14.semi
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/solutions_pass_rrcheck.py
+                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper14.yaml -- --method semi)
+
 add_test(NAME cli.exit_codes
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
                  --rrsim $<TARGET_FILE:rrsim> --samples ${PROJECT_SOURCE_DIR}/samples)

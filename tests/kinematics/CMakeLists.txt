@@ -12,6 +12,7 @@ rrsim_add_test(solver_tests
   SOURCES
     constraint_equations_test.cpp
     newton_solver_test.cpp
+    ik_solver_test.cpp
   LIBS rrsim::import)
 add_subdirectory(analytic)
 rrsim_add_test(scene_generator_tests

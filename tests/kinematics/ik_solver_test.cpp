@@ -1,0 +1,94 @@
+// The IK solver on the reference scenes: every method reaches a valid solution from the
+// scene's start, every solution passes the one validity test, and --all gives distinct
+// solutions sorted by clearance.
+
+#include "rrsim/kinematics/ik_solver.hpp"
+
+#include "sample_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+namespace rrsim {
+namespace {
+
+using testing::load_sample;
+
+void expect_valid_solutions(const Scene& scene, const IkResult& result, const std::string& what) {
+  ASSERT_FALSE(result.solutions.empty()) << what << ": " << result.failure;
+  KinematicsWorkspace ws(scene.robot);
+  for (const IkSolution& s : result.solutions) {
+    const ValidityReport report = check_configuration(scene, ws, s.q);
+    EXPECT_TRUE(report.valid) << what << ": " << (report.problems.empty() ? "" : report.problems.front());
+    EXPECT_LE(report.position_error, 1e-8) << what;
+    EXPECT_LE(report.orientation_error, 1e-8) << what;
+    EXPECT_GE(report.min_clearance, scene.solver.margin) << what;
+  }
+}
+
+TEST(IkSolver, AutoSolvesEveryReferenceScene) {
+  for (const char* name : {"paper12", "paper14", "six"}) {
+    const Scene scene = load_sample(name);
+    const IkResult result = solve_ik(scene);
+    expect_valid_solutions(scene, result, name);
+    EXPECT_LE(result.iterations, 20) << name;
+    EXPECT_FALSE(result.plan.empty());
+  }
+}
+
+TEST(IkSolver, NewtonFromTheAnalyticStartSolvesEveryReferenceScene) {
+  for (const char* name : {"paper12", "paper14", "six"}) {
+    const Scene scene = load_sample(name);
+    const IkResult result = solve_ik(scene, {.method = IkMethod::newton});
+    expect_valid_solutions(scene, result, name);
+  }
+}
+
+TEST(IkSolver, PureSweepsSolvePaper14) {
+  const Scene scene = load_sample("paper14");
+  const IkResult result = solve_ik(scene, {.method = IkMethod::semi, .record_history = true});
+  expect_valid_solutions(scene, result, "paper14 semi");
+  EXPECT_FALSE(result.history.empty());
+}
+
+TEST(IkSolver, AllSolutionsAreDistinctAndSortedByClearance) {
+  const Scene scene = load_sample("paper14");
+  const IkResult result = solve_ik(scene, {.all = true});
+  expect_valid_solutions(scene, result, "paper14 --all");
+  EXPECT_GE(result.solutions.size(), 2u);
+  for (std::size_t a = 0; a < result.solutions.size(); ++a) {
+    if (a > 0) EXPECT_GE(result.solutions[a - 1].report.min_clearance, result.solutions[a].report.min_clearance);
+    for (std::size_t b = a + 1; b < result.solutions.size(); ++b) {
+      EXPECT_GT((result.solutions[a].q - result.solutions[b].q).cwiseAbs().maxCoeff(), 1e-3);
+    }
+  }
+}
+
+TEST(IkSolver, TouchedBallBecomesAContactLimit) {
+  // In `six` the first candidate's L15 runs through the ball; the contact round moves it out.
+  const Scene scene = load_sample("six");
+  const IkResult result = solve_ik(scene);
+  expect_valid_solutions(scene, result, "six");
+  KinematicsWorkspace ws(scene.robot);
+  const ValidityReport report = check_configuration(scene, ws, result.solutions.front().q);
+  for (const ObstacleClearance& c : report.obstacles) {
+    if (!std::holds_alternative<Wall>(scene.obstacles[c.obstacle].shape)) EXPECT_GT(c.clearance, 0.0);
+  }
+}
+
+TEST(IkSolver, UnreachableGoalFailsWithAReason) {
+  Scene scene = load_sample("paper14");
+  scene.goal->position = Eigen::Vector3d(5.0, 0.0, 0.5);  // beyond the 2.2 m reach
+  const IkResult result = solve_ik(scene);
+  EXPECT_TRUE(result.solutions.empty());
+  EXPECT_NE(result.failure.find("did not converge"), std::string::npos) << result.failure;
+}
+
+TEST(IkSolver, PositionOnlyGoal) {
+  Scene scene = load_sample("paper14");
+  scene.goal->rotation.reset();
+  const IkResult result = solve_ik(scene);
+  expect_valid_solutions(scene, result, "paper14 position only");
+}
+
+}  // namespace
+}  // namespace rrsim
