@@ -24,7 +24,7 @@ int run_check(const CheckOptions& options) {
   CheckResult result;
   result.scene = &scene;
   KinematicsWorkspace ws(scene.robot);
-  if (scene.start) result.start = check_configuration(scene, ws, *scene.start, {.require_goal = false});
+  if (scene.start) result.start = check_configuration(scene, ws, *scene.start, {.require_goal = false, .require_passages = false});
   if (!options.q_degrees.empty()) {
     if (!scene.meshes.empty()) {
       throw InputError(scene.source, 0, "obstacles", "mesh obstacle '" + scene.meshes.front().name +

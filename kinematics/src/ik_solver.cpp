@@ -67,6 +67,12 @@ Candidate converge(const Scene& scene, const ConstraintEquations& equations, con
       c.result = solve_newton(scene.robot, equations, newton, q0, newton_options);
       break;
     case IkMethod::automatic: {
+      // Measured fastest (bench/ik_bench): Newton straight from the analytic initial value; the
+      // sweeps first only when they must pick branches (--all) or Newton alone did not converge.
+      if (branches.empty()) {
+        c.result = solve_newton(scene.robot, equations, newton, q0, newton_options);
+        if (c.result.status == SolveStatus::converged) break;
+      }
       sweep_options.max_sweeps = 2;
       const SolveResult first = solve_semi_analytic(scene.robot, equations, plan, sweeps, q0, sweep_options);
       c.result = solve_newton(scene.robot, equations, newton, first.q, newton_options);

@@ -147,7 +147,7 @@ ValidityReport check_configuration(const Scene& scene, KinematicsWorkspace& ws,
   check_obstacles(scene, ws, report);
   check_self_clearance(scene, ws, report);
   check_goal(scene, ws, options, report);
-  check_passages(scene, ws, report);
+  if (options.require_passages) check_passages(scene, ws, report);
   report.valid = report.problems.empty();
   return report;
 }

@@ -27,7 +27,7 @@ def main():
         ([], 2, ""),
         (["frobnicate"], 2, ""),
         (["check"], 2, "scene"),
-        (["check", paper14], 0, "14 joints"),
+        (["check", paper14], 0, "start: collision-free"),
         (["check", paper14, "--q", ref], 0, "verdict: valid"),
         (["check", paper14, "--q", bent], 1, "orientation error"),
         (["check", paper14, "--q", "1,2,3"], 2, "expected 14 joint angles"),

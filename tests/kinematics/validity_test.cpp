@@ -143,3 +143,19 @@ TEST(Validity, RotationAngleIsAccurateNearZeroAndPi) {
 
 }  // namespace
 }  // namespace rrsim
+
+namespace rrsim {
+namespace {
+
+TEST(Validity, StartIsCollisionFreeWithoutGoalAndPassages) {
+  const Scene scene = load_sample("paper14");
+  KinematicsWorkspace ws(scene.robot);
+  const ValidityReport free = check_configuration(scene, ws, *scene.start, {.require_goal = false, .require_passages = false});
+  EXPECT_TRUE(free.valid) << (free.problems.empty() ? "" : free.problems.front());
+  EXPECT_TRUE(free.passages.empty());
+  const ValidityReport threaded = check_configuration(scene, ws, *scene.start, {.require_goal = false});
+  EXPECT_FALSE(threaded.valid);  // the straight start threads nothing
+}
+
+}  // namespace
+}  // namespace rrsim

@@ -13,7 +13,7 @@ namespace rrsim {
 /// What `rrsim check` found: the scene, the start's collision check, and one configuration's test.
 struct CheckResult {
   const Scene* scene = nullptr;
-  std::optional<ValidityReport> start;          ///< the start, tested without the goal condition
+  std::optional<ValidityReport> start;          ///< the start, tested without the goal and passages
   std::optional<Eigen::VectorXd> q;             ///< the configuration asked about, radians
   std::optional<ValidityReport> configuration;  ///< its full validity test
 };

@@ -16,7 +16,7 @@ namespace rrsim {
 
 /// Which iteration runs from the analytic initial value.
 enum class IkMethod {
-  automatic,  ///< two Anderson-accelerated sweeps, then Newton steps: the fastest reliable
+  automatic,  ///< Newton from the analytic initial value; two sweeps first to pick branches (--all) or when it fails
   semi,       ///< the paper's pure sweeps until converged
   newton,     ///< Newton alone (damped least squares) from the same initial value
 };

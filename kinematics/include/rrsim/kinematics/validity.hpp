@@ -45,7 +45,8 @@ struct ValidityReport {
 
 /// Options of the validity test.
 struct ValidityOptions {
-  bool require_goal = true;  ///< false along a path: the goal-pose condition is dropped
+  bool require_goal = true;      ///< false along a path: the goal-pose condition is dropped
+  bool require_passages = true;  ///< false along a path: the arm leaves its openings on the way
   double limit_slack = 1e-9; ///< radians allowed beyond a joint limit (round-off)
 };
 
