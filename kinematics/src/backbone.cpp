@@ -10,7 +10,7 @@
 namespace rrsim {
 namespace {
 
-constexpr int kSamplesPerPiece = 32;
+constexpr int kSamplesPerPiece = 16;
 
 /// Bernstein weights and the bulge profile sin(pi s) at the piece's sample parameters.
 struct SampleTable {
@@ -85,11 +85,11 @@ Piece make_piece(const BackboneKey& a, const BackboneKey& b, double wanted_lengt
     piece.bulge = hi;
     f_hi = piece.length() - wanted_length;
   }
-  // An initial value needs the length to a tenth of a millimetre, not more.
-  for (int iteration = 0; iteration < 12 && hi - lo > 1e-6; ++iteration) {
+  // An initial value needs the length to a per cent, not more.
+  for (int iteration = 0; iteration < 5 && hi - lo > 1e-6; ++iteration) {
     piece.bulge = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
     const double f = piece.length() - wanted_length;
-    if (std::abs(f) < 1e-4) break;
+    if (std::abs(f) < 1e-2 * wanted_length) break;
     if ((f < 0) == (f_lo < 0)) {
       lo = piece.bulge;
       f_lo = f;

@@ -62,8 +62,14 @@ void check_obstacles(const Scene& scene, const KinematicsWorkspace& ws, Validity
 void check_self_clearance(const Scene& scene, const KinematicsWorkspace& ws, ValidityReport& report) {
   const int links = scene.robot.dof() + 1;
   report.self_clearance = kInf;
+  const auto& lengths = scene.robot.lengths;
   for (int i = 0; i < links; ++i) {
+    const Vec3 mid_i = 0.5 * (ws.points[i] + ws.points[i + 1]);
     for (int j = i + 2; j < links; ++j) {
+      // Each segment lies within half its length of its midpoint: a lower bound that settles far pairs.
+      const Vec3 mid_j = 0.5 * (ws.points[j] + ws.points[j + 1]);
+      const double bound = (mid_i - mid_j).norm() - 0.5 * (lengths[i] + lengths[j]) - 2.0 * scene.robot.radius;
+      if (bound >= report.self_clearance) continue;
       const double d = segment_segment_distance(link_segment(ws, i), link_segment(ws, j)).distance -
                        2.0 * scene.robot.radius;
       if (d < report.self_clearance) {
