@@ -18,3 +18,13 @@ if(orocos_kdl_FOUND)
 else()
   message(STATUS "orocos KDL not found (liborocos-kdl-dev): the KDL peers of the benchmarks are left out")
 endif()
+
+# The inverse-kinematics benchmark of issue 3 (plain main, prints tables): rrsim against the Newton
+# baseline, Newton with random restarts and, when KDL is found, KDL's LMA and NR_JL on pose-only goals.
+add_executable(rrsim_bench_ik ik_bench.cpp bench_stats.cpp)
+target_link_libraries(rrsim_bench_ik PRIVATE rrsim::import rrsim_warnings)
+target_compile_definitions(rrsim_bench_ik PRIVATE RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(orocos_kdl_FOUND)
+  target_link_libraries(rrsim_bench_ik PRIVATE rrsim_bench_peers)
+  target_compile_definitions(rrsim_bench_ik PRIVATE RRSIM_HAVE_KDL=1)
+endif()
