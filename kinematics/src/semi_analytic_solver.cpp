@@ -36,6 +36,54 @@ double array_size(const std::array<double, N>& a) {
 
 void apply(Eigen::Ref<Eigen::VectorXd> q, int joint, double delta) { q[joint] = analytic::wrap_angle(q[joint] + delta); }
 
+/// One damped least-squares step on block b's own equations with its joints (and, with
+/// `with_free_joints`, the redundant ones). Used when a block has no exact branch, so the sweep
+/// still makes progress, and to polish the thick hole's alternation. Returns the block's
+/// residual norm before the step.
+double least_squares_step(const Chain& chain, const ConstraintEquations& equations, const SweepPlan& plan,
+                          std::size_t b, KinematicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, bool with_free_joints) {
+  const SynthesisBlock& block = plan.blocks[b];
+  std::vector<int> joints(block.joints.begin(), block.joints.begin() + block.joint_count);
+  if (with_free_joints) joints.insert(joints.end(), plan.free_joints.begin(), plan.free_joints.end());
+  forward_kinematics(chain, ws, q);
+  Eigen::VectorXd r;
+  Eigen::MatrixXd J_full;
+  if (block.kind == BlockKind::position) {
+    const Vec3 point = plan.positioned_point == chain.dof() + 1 ? ws.tool.translation() : ws.points[plan.positioned_point];
+    r = point - positioned_target(plan, equations);
+    J_full.setZero(3, chain.dof());
+    for (int j = 0; j < chain.dof() && j + 1 < plan.positioned_point; ++j) {
+      J_full.col(j) = ws.joint_axes[j].cross(point - ws.points[j + 1]);
+    }
+  } else {
+    ConstraintEquations one;
+    if (block.kind == BlockKind::orientation) {
+      one.orientation = true;
+      one.goal_rotation = equations.goal_rotation;
+    } else if (block.kind == BlockKind::contact) {
+      one.contacts.push_back(equations.contacts[block.contact]);
+    } else {
+      one.passages.push_back(equations.passages[block.passage]);
+    }
+    r.resize(one.rows());
+    J_full.resize(one.rows(), chain.dof());
+    evaluate_residual(one, ws, r);
+    evaluate_jacobian(one, chain, ws, J_full);
+  }
+  Eigen::MatrixXd J(r.size(), static_cast<Eigen::Index>(joints.size()));
+  for (std::size_t c = 0; c < joints.size(); ++c) J.col(static_cast<Eigen::Index>(c)) = J_full.col(joints[c]);
+  Eigen::MatrixXd normal = J * J.transpose();
+  normal.diagonal().array() += 1e-2 * r.squaredNorm() + 1e-12;
+  Eigen::VectorXd step = -J.transpose() * normal.ldlt().solve(r);
+  const double largest = step.cwiseAbs().maxCoeff();
+  if (largest > 0.35) step *= 0.35 / largest;
+  for (std::size_t c = 0; c < joints.size(); ++c) {
+    const int j = joints[c];
+    q[j] = std::clamp(q[j] + step[static_cast<Eigen::Index>(c)], chain.limits[j].lower, chain.limits[j].upper);
+  }
+  return r.norm();
+}
+
 /// Solves block b at the current FK; returns false when it has no branch. With `count`, only counts.
 bool solve_block(const Chain& chain, const ConstraintEquations& equations, const SweepPlan& plan, std::size_t b,
                  KinematicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, int forced, int* count) {
@@ -119,6 +167,11 @@ bool solve_block(const Chain& chain, const ConstraintEquations& equations, const
       if (a < 0) return false;
       apply(q, J[2], along[a].first);
       apply(q, J[3], along[a].second);
+      // Turning J_k moved J_M off the axis again: finish the paper's alternation with Newton steps
+      // on the block's four equations and four joints (quadratic from the analytic estimate).
+      for (int polish = 0; polish < 6; ++polish) {
+        if (least_squares_step(chain, equations, plan, b, ws, q, false) < 1e-13) break;
+      }
       return true;
     }
     case BlockKind::thin_hole:
@@ -141,51 +194,6 @@ bool solve_block(const Chain& chain, const ConstraintEquations& equations, const
       return true;
     }
     default: return false;
-  }
-}
-
-/// When a block has no exact branch: one damped least-squares step on the block's own
-/// equations with its joints and the redundant ones, so the sweep still makes progress.
-void fallback_step(const Chain& chain, const ConstraintEquations& equations, const SweepPlan& plan, std::size_t b,
-                   KinematicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q) {
-  const SynthesisBlock& block = plan.blocks[b];
-  std::vector<int> joints(block.joints.begin(), block.joints.begin() + block.joint_count);
-  joints.insert(joints.end(), plan.free_joints.begin(), plan.free_joints.end());
-  forward_kinematics(chain, ws, q);
-  Eigen::VectorXd r;
-  Eigen::MatrixXd J_full;
-  if (block.kind == BlockKind::position) {
-    const Vec3 point = plan.positioned_point == chain.dof() + 1 ? ws.tool.translation() : ws.points[plan.positioned_point];
-    r = point - positioned_target(plan, equations);
-    J_full.setZero(3, chain.dof());
-    for (int j = 0; j < chain.dof() && j + 1 < plan.positioned_point; ++j) {
-      J_full.col(j) = ws.joint_axes[j].cross(point - ws.points[j + 1]);
-    }
-  } else {
-    ConstraintEquations one;
-    if (block.kind == BlockKind::orientation) {
-      one.orientation = true;
-      one.goal_rotation = equations.goal_rotation;
-    } else if (block.kind == BlockKind::contact) {
-      one.contacts.push_back(equations.contacts[block.contact]);
-    } else {
-      one.passages.push_back(equations.passages[block.passage]);
-    }
-    r.resize(one.rows());
-    J_full.resize(one.rows(), chain.dof());
-    evaluate_residual(one, ws, r);
-    evaluate_jacobian(one, chain, ws, J_full);
-  }
-  Eigen::MatrixXd J(r.size(), static_cast<Eigen::Index>(joints.size()));
-  for (std::size_t c = 0; c < joints.size(); ++c) J.col(static_cast<Eigen::Index>(c)) = J_full.col(joints[c]);
-  Eigen::MatrixXd normal = J * J.transpose();
-  normal.diagonal().array() += 1e-2 * r.squaredNorm() + 1e-12;
-  Eigen::VectorXd step = -J.transpose() * normal.ldlt().solve(r);
-  const double largest = step.cwiseAbs().maxCoeff();
-  if (largest > 0.35) step *= 0.35 / largest;
-  for (std::size_t c = 0; c < joints.size(); ++c) {
-    const int j = joints[c];
-    q[j] = std::clamp(q[j] + step[static_cast<Eigen::Index>(c)], chain.limits[j].lower, chain.limits[j].upper);
   }
 }
 
@@ -215,7 +223,7 @@ SweepReport sweep_once(const Chain& chain, const ConstraintEquations& equations,
     const int forced = b < branches.size() ? branches[b] : -1;
     if (!solve_block(chain, equations, plan, b, ws, q, forced, nullptr)) {
       if (report.blocks_without_branch++ == 0) report.first_failed_block = static_cast<int>(b);
-      fallback_step(chain, equations, plan, b, ws, q);
+      least_squares_step(chain, equations, plan, b, ws, q, true);
     }
   }
   return report;

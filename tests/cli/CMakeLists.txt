@@ -34,6 +34,10 @@ foreach(stem paper12 paper14 six)
                      --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml -- --method ${method} --all)
   endforeach()
 endforeach()
+add_test(NAME cli.solve_passes_rrcheck.paper12.semi
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/solutions_pass_rrcheck.py
+                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --method semi)
 add_test(NAME cli.solve_passes_rrcheck.paper14.semi
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/solutions_pass_rrcheck.py
                  --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace rrsim {
 namespace {
 
@@ -43,11 +45,18 @@ TEST(IkSolver, NewtonFromTheAnalyticStartSolvesEveryReferenceScene) {
   }
 }
 
-TEST(IkSolver, PureSweepsSolvePaper14) {
-  const Scene scene = load_sample("paper14");
-  const IkResult result = solve_ik(scene, {.method = IkMethod::semi, .record_history = true});
-  expect_valid_solutions(scene, result, "paper14 semi");
-  EXPECT_FALSE(result.history.empty());
+TEST(IkSolver, PureSweepsSolveThePaperScenesLinearly) {
+  for (const char* name : {"paper12", "paper14"}) {
+    const Scene scene = load_sample(name);
+    const IkResult result = solve_ik(scene, {.method = IkMethod::semi, .record_history = true});
+    expect_valid_solutions(scene, result, std::string(name) + " semi");
+    ASSERT_GE(result.history.size(), 10u) << name;
+    // Linear convergence: over the last ten sweeps the residual shrinks by a steady factor below one.
+    const auto& h = result.history;
+    const double rate = std::pow(h[h.size() - 1] / h[h.size() - 11], 0.1);
+    EXPECT_LT(rate, 0.9) << name;
+    EXPECT_GT(rate, 0.05) << name;
+  }
 }
 
 TEST(IkSolver, AllSolutionsAreDistinctAndSortedByClearance) {
