@@ -112,7 +112,7 @@ bool inside_opening(const Wall& wall, const Eigen::Vector2d& at) {
 
 void check_passages(const Scene& scene, const KinematicsWorkspace& ws, ValidityReport& report) {
   for (const Passage& passage : scene.passages) {
-    PassageCheck result{passage, false, false, Eigen::Vector2d::Zero()};
+    PassageCheck result{passage, false, false, false, Eigen::Vector2d::Zero()};
     const NamedObstacle& obstacle = scene.obstacles[passage.obstacle];
     const std::string link_name = "L" + std::to_string(passage.link);
     if (const auto* wall = std::get_if<Wall>(&obstacle.shape)) {
@@ -124,8 +124,13 @@ void check_passages(const Scene& scene, const KinematicsWorkspace& ws, ValidityR
         result.at = (a + t * (b - a)).head<2>();
         result.inside = inside_opening(*wall, result.at);
       }
+      // The chain comes from its base's side: a link turned end for end also lies along the
+      // opening's axis (the equations vanish), but crosses from the far side.
+      const double base_side = wall_coordinates(*wall, ws.points[0]).z();
+      result.forward = result.crosses && (base_side == 0.0 || a.z() * base_side >= 0.0);
       if (!result.crosses) report.problems.push_back(link_name + " does not cross " + obstacle.name);
       else if (!result.inside) report.problems.push_back(link_name + " crosses " + obstacle.name + " outside its openings");
+      else if (!result.forward) report.problems.push_back(link_name + " crosses " + obstacle.name + " backwards, from the far side");
     }
     report.passages.push_back(result);
   }

@@ -159,3 +159,30 @@ TEST(Validity, StartIsCollisionFreeWithoutGoalAndPassages) {
 
 }  // namespace
 }  // namespace rrsim
+
+namespace rrsim {
+namespace {
+
+// A chain that climbs over a small wall and comes back through its hole from the far side:
+// L3 lies along the hole's axis, so the passage equations vanish, but the threading is backwards.
+TEST(Validity, PassageFromTheFarSideIsRejected) {
+  Scene scene;
+  scene.robot = make_chain(parse_composition("P'P'P'"), {1.0, 0.8, 0.5, 0.5}, 0.02, {{-M_PI, M_PI}});
+  scene.obstacles.push_back({"wall", make_wall(Vec3(0.5, 0, 0.5), Vec3::UnitX(), std::nullopt, 0.02,
+                                               Vec2(0.3, 0.3), {{OpeningType::hole, Vec2::Zero(), 0.05}})});
+  scene.passages.push_back({0, 3});
+  KinematicsWorkspace ws(scene.robot);
+  const Eigen::Vector3d q(M_PI / 2, M_PI / 2, M_PI / 2);
+  const ValidityReport report = check_configuration(scene, ws, q, {.require_goal = false});
+  ASSERT_EQ(report.passages.size(), 1u);
+  EXPECT_TRUE(report.passages[0].crosses);
+  EXPECT_TRUE(report.passages[0].inside);
+  EXPECT_FALSE(report.passages[0].forward);
+  EXPECT_GE(report.min_clearance, 0.0);
+  EXPECT_FALSE(report.valid);
+  ASSERT_EQ(report.problems.size(), 1u);
+  EXPECT_NE(report.problems.front().find("backwards"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rrsim

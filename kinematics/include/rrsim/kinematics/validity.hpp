@@ -25,6 +25,7 @@ struct PassageCheck {
   Passage passage;
   bool crosses = false;       ///< the link's axis crosses the mid-plane
   bool inside = false;        ///< the crossing point lies inside one of the wall's openings
+  bool forward = false;       ///< J_M on the base's side of the wall, J_(M+1) beyond it
   Eigen::Vector2d at = Eigen::Vector2d::Zero();  ///< crossing in wall coordinates (u, v)
 };
 
