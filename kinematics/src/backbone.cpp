@@ -59,7 +59,7 @@ struct Piece {
   }
 };
 
-Piece make_piece(const BackboneKey& a, const BackboneKey& b, double wanted_length) {
+Piece make_piece(const BackboneKey& a, const BackboneKey& b, double wanted_length, int bulge_turn) {
   Piece piece;
   const Vec3 chord = b.position - a.position;
   const double distance = chord.norm();
@@ -74,6 +74,7 @@ Piece make_piece(const BackboneKey& a, const BackboneKey& b, double wanted_lengt
   // Bulge towards where the tangents point away from the chord: the natural way the chain bends.
   const Vec3 lateral = (ta - tb) - (ta - tb).dot(along) * along;
   piece.side = lateral.norm() > 1e-6 ? Vec3(lateral.normalized()) : perpendicular(along);
+  piece.side = Eigen::AngleAxisd(M_PI / 2 * bulge_turn, along) * piece.side;
   double lo = 0.0, f_lo = piece.length() - wanted_length;
   if (f_lo >= 0.0) return piece;
   // The length grows monotonically with the bulge: bracket, then regula falsi (Illinois).
@@ -173,7 +174,7 @@ std::vector<BackboneKey> backbone_keys(const Chain& chain, const ConstraintEquat
   return keys;
 }
 
-BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& keys) {
+BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& keys, int bulge_turn) {
   BackboneCurve curve;
   curve.points.push_back(keys.front().position);
   curve.arc.push_back(0.0);
@@ -185,7 +186,7 @@ BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& 
     for (int i = a.point_index; i < b.point_index; ++i) links += chain.lengths[i];
     const double piece_start = curve.arc.back();
     // A one-link piece (a passage) is the straight link itself; longer ones hold chords, slightly shorter than arcs.
-    const Piece piece = make_piece(a, b, b.point_index - a.point_index == 1 ? 0.0 : links * 1.02);
+    const Piece piece = make_piece(a, b, b.point_index - a.point_index == 1 ? 0.0 : links * 1.02, bulge_turn);
     for (int s = 1; s <= kSamplesPerPiece; ++s) {
       const Vec3 p = piece.sample(s);
       curve.arc.push_back(curve.arc.back() + (p - curve.points.back()).norm());

@@ -89,28 +89,51 @@ void passage_jacobian(const PassageEquations& eq, const KinematicsWorkspace& ws,
   }
 }
 
-/// The closest point of link L to the contact's obstacle, and the unit direction away from it.
-void contact_geometry(const ContactEquations& c, const KinematicsWorkspace& ws, Vec3& point, Vec3& away,
-                      double& distance) {
-  const Segment link{ws.points[c.link], ws.points[c.link + 1]};
-  Vec3 other;
-  if (c.ball != nullptr) {
-    const SegmentDistance d = segment_point_distance(link, c.ball->center);
-    point = link.a + d.t * (link.b - link.a);
-    other = c.ball->center;
-  } else if (c.pillar->length) {
-    const Vec3 half = 0.5 * *c.pillar->length * c.pillar->direction;
-    const Segment axis{c.pillar->point - half, c.pillar->point + half};
-    const SegmentPairDistance d = segment_segment_distance(link, axis);
-    point = link.a + d.s * (link.b - link.a);
-    other = axis.a + d.t * (axis.b - axis.a);
-  } else {
-    const SegmentDistance d = segment_line_distance(link, c.pillar->point, c.pillar->direction);
-    point = link.a + d.t * (link.b - link.a);
-    other = c.pillar->point + c.pillar->direction * c.pillar->direction.dot(point - c.pillar->point);
+/// Velocity of point p under joint j (0-based) if the joint moves link `link`, else zero.
+Vec3 point_velocity(const KinematicsWorkspace& ws, int j, int link, const Vec3& p) {
+  return j < link ? Vec3(ws.joint_axes[j].cross(p - ws.points[j + 1])) : Vec3::Zero();
+}
+
+/// Gradient of a solid's signed distance at p, by central differences (the distance is exact
+/// and smooth off the solid's medial set, which a contact keeps away from).
+Vec3 distance_gradient(const Obstacle& obstacle, const Vec3& p) {
+  constexpr double h = 1e-7;
+  Vec3 g;
+  for (int k = 0; k < 3; ++k) {
+    Vec3 plus = p, minus = p;
+    plus[k] += h;
+    minus[k] -= h;
+    g[k] = (signed_distance(plus, obstacle) - signed_distance(minus, obstacle)) / (2 * h);
   }
-  distance = (point - other).norm();
-  away = distance > 1e-12 ? Vec3((point - other) / distance) : Vec3::UnitZ();
+  return g;
+}
+
+Segment link_segment(const KinematicsWorkspace& ws, int link) { return {ws.points[link], ws.points[link + 1]}; }
+
+double contact_residual(const ContactEquations& c, const KinematicsWorkspace& ws) {
+  const Segment link = link_segment(ws, c.link);
+  const double d = c.obstacle ? signed_distance(link, *c.obstacle).distance
+                              : segment_segment_distance(link, link_segment(ws, c.other_link)).distance;
+  return d - c.distance;
+}
+
+void contact_jacobian(const ContactEquations& c, const KinematicsWorkspace& ws, int dof,
+                      Eigen::Ref<Eigen::MatrixXd> J) {
+  const Segment link = link_segment(ws, c.link);
+  if (c.obstacle) {
+    const Vec3 p = link.a + signed_distance(link, *c.obstacle).t * (link.b - link.a);
+    const Vec3 g = distance_gradient(*c.obstacle, p);
+    for (int j = 0; j < dof; ++j) J(0, j) = g.dot(point_velocity(ws, j, c.link, p));
+    return;
+  }
+  const Segment other = link_segment(ws, c.other_link);
+  const SegmentPairDistance d = segment_segment_distance(link, other);
+  const Vec3 p = link.a + d.s * (link.b - link.a);
+  const Vec3 o = other.a + d.t * (other.b - other.a);
+  const Vec3 n = d.distance > 1e-12 ? Vec3((p - o) / d.distance) : Vec3::UnitZ();
+  for (int j = 0; j < dof; ++j) {
+    J(0, j) = n.dot(point_velocity(ws, j, c.link, p) - point_velocity(ws, j, c.other_link, o));
+  }
 }
 
 }  // namespace
@@ -122,21 +145,26 @@ int ConstraintEquations::contact_row(std::size_t k) const {
 
 bool add_contact(ConstraintEquations& equations, const Scene& scene, std::size_t obstacle, int link, double gap) {
   for (const ContactEquations& c : equations.contacts) {
-    if (c.obstacle == obstacle && c.link == link) return false;
+    if (c.obstacle && c.obstacle_index == obstacle && c.link == link) return false;
   }
   ContactEquations c;
-  c.obstacle = obstacle;
   c.link = link;
-  const Obstacle& shape = scene.obstacles[obstacle].shape;
-  if (const auto* ball = std::get_if<Ball>(&shape)) {
-    c.ball = ball;
-    c.distance = scene.robot.radius + ball->radius + gap;
-  } else if (const auto* pillar = std::get_if<Pillar>(&shape)) {
-    c.pillar = pillar;
-    c.distance = scene.robot.radius + pillar->radius + gap;
-  } else {
-    return false;
+  c.obstacle = &scene.obstacles[obstacle].shape;
+  c.obstacle_index = obstacle;
+  c.distance = scene.robot.radius + gap;
+  equations.contacts.push_back(c);
+  return true;
+}
+
+bool add_self_contact(ConstraintEquations& equations, const Scene& scene, int link, int other_link, double gap) {
+  if (link > other_link) std::swap(link, other_link);
+  for (const ContactEquations& c : equations.contacts) {
+    if (!c.obstacle && c.link == link && c.other_link == other_link) return false;
   }
+  ContactEquations c;
+  c.link = link;
+  c.other_link = other_link;
+  c.distance = 2.0 * scene.robot.radius + gap;
   equations.contacts.push_back(c);
   return true;
 }
@@ -201,6 +229,22 @@ ConstraintEquations make_equations(const Scene& scene) {
   return eq;
 }
 
+void evaluate_centering(const ConstraintEquations& equations, const Chain& chain, const KinematicsWorkspace& ws,
+                        Eigen::Ref<Eigen::VectorXd> c, Eigen::Ref<Eigen::MatrixXd> J) {
+  const int n = chain.dof();
+  J.setZero();
+  for (std::size_t k = 0; k < equations.passages.size(); ++k) {
+    const PassageEquations& p = equations.passages[k];
+    const Vec3 middle = 0.5 * (ws.points[p.link] + ws.points[p.link + 1]);
+    const Vec3& normal = p.wall->normal;
+    const double offset = normal.dot(middle - p.center);
+    const double h = std::max(0.0, 0.5 * (chain.lengths[p.link] - p.wall->thickness) - 0.5 * chain.radius);
+    c[static_cast<Eigen::Index>(k)] = offset - std::clamp(offset, -h, h);
+    if (std::abs(offset) <= h) continue;
+    for (int j = 0; j < n; ++j) J(static_cast<Eigen::Index>(k), j) = normal.dot(point_velocity(ws, j, p.link, middle));
+  }
+}
+
 Vec3 rotation_log(const Eigen::Matrix3d& R) {
   const Vec3 axis_sin(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sin(theta) axis
   const double s = 0.5 * axis_sin.norm();
@@ -232,12 +276,7 @@ void evaluate_residual(const ConstraintEquations& equations, const KinematicsWor
     passage_residual(p, ws, r.segment(row, p.rows()));
     row += p.rows();
   }
-  for (const ContactEquations& c : equations.contacts) {
-    Vec3 point, away;
-    double distance = 0.0;
-    contact_geometry(c, ws, point, away, distance);
-    r[row++] = distance - c.distance;
-  }
+  for (const ContactEquations& c : equations.contacts) r[row++] = contact_residual(c, ws);
 }
 
 void evaluate_jacobian(const ConstraintEquations& equations, const Chain& chain, const KinematicsWorkspace& ws,
@@ -259,15 +298,7 @@ void evaluate_jacobian(const ConstraintEquations& equations, const Chain& chain,
     passage_jacobian(p, ws, n, J.block(row, 0, p.rows(), n));
     row += p.rows();
   }
-  for (const ContactEquations& c : equations.contacts) {
-    Vec3 point, away;
-    double distance = 0.0;
-    contact_geometry(c, ws, point, away, distance);
-    for (int j = 0; j < n; ++j) {
-      J(row, j) = j < c.link ? away.dot(ws.joint_axes[j].cross(point - ws.points[j + 1])) : 0.0;
-    }
-    ++row;
-  }
+  for (const ContactEquations& c : equations.contacts) contact_jacobian(c, ws, n, J.block(row++, 0, 1, n));
 }
 
 }  // namespace rrsim

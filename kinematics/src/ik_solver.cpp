@@ -13,7 +13,7 @@ namespace {
 
 /// The analytic initial value: the chain laid along the backbone through the openings.
 Eigen::VectorXd initial_value(const Scene& scene, const ConstraintEquations& equations, KinematicsWorkspace& ws,
-                              const Eigen::VectorXd& start) {
+                              const Eigen::VectorXd& start, int bulge_turn) {
   const Chain& chain = scene.robot;
   Eigen::VectorXd q = start;
   forward_kinematics(chain, ws, q);
@@ -21,10 +21,13 @@ Eigen::VectorXd initial_value(const Scene& scene, const ConstraintEquations& equ
   const SweepPlan reach = plan_sweep(chain, equations, ws);
   const Vec3 target = positioned_target(reach, equations);
   const auto keys = backbone_keys(chain, equations, ws, reach.positioned_point, target);
-  const BackboneCurve curve = make_backbone(chain, keys);
+  const BackboneCurve curve = make_backbone(chain, keys, bulge_turn);
   lay_along_backbone(chain, curve, reach.positioned_point - 2, q, ws);
   return q;
 }
+
+/// How many initial values solve_ik() tries: the backbone, the start, three other bulges.
+constexpr int kSeeds = 5;
 
 /// How many other position triples the pure sweeps try before giving up.
 constexpr int kPositionAlternatives = 6;
@@ -118,37 +121,9 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
   NewtonWorkspace newton(chain, equations);
   KinematicsWorkspace& ws = sweeps.kinematics;
   const Eigen::VectorXd start = scene.start ? *scene.start : Eigen::VectorXd::Zero(chain.dof());
-  out.initial = initial_value(scene, equations, ws, start);
-  forward_kinematics(chain, ws, out.initial);
-  const SweepPlan plan = plan_sweep(chain, equations, ws);
-  out.plan = describe(plan, equations, scene);
   out.method = options.method == IkMethod::semi     ? "semi-analytic"
                : options.method == IkMethod::newton ? "newton"
                                                     : "semi-analytic+newton";
-
-  // Branch combinations of the first sweep: block b takes branch index digits[b].
-  std::vector<int> counts(plan.blocks.size(), 1);
-  if (options.all && options.method != IkMethod::newton) {
-    for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
-      counts[b] = std::max(1, branch_count(chain, equations, plan, b, ws, out.initial));
-    }
-  }
-  std::vector<std::vector<int>> combinations;
-  if (!options.all || options.method == IkMethod::newton) {
-    combinations.push_back({});
-  } else {
-    std::vector<int> digits(plan.blocks.size(), 0);
-    while (static_cast<int>(combinations.size()) < options.max_candidates) {
-      combinations.push_back(digits);
-      std::size_t b = 0;
-      for (; b < digits.size(); ++b) {
-        if (++digits[b] < counts[b]) break;
-        digits[b] = 0;
-      }
-      if (b == digits.size()) break;
-    }
-  }
-
   double best_residual = std::numeric_limits<double>::infinity();
   std::string best_problem;
   auto note_failure = [&](double residual, const std::string& why) {
@@ -157,71 +132,112 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
       best_problem = why;
     }
   };
-  // A ball or pillar that a candidate touches becomes a contact limit (II.B.1-2), kept at a
+  // An obstacle or link that a candidate touches becomes a contact limit (II.B.1-2), kept at a
   // quarter of the link radius beyond touching; the candidate is converged again from where it is.
   const double contact_gap = std::max(scene.solver.margin, 0.0) + 0.25 * chain.radius;
   constexpr int kContactRounds = 4;
-  for (const auto& branches : combinations) {
-    ConstraintEquations eq = equations;
-    Eigen::VectorXd q_start = out.initial;
-    for (int round = 0; round < kContactRounds; ++round) {
-      SweepPlan round_plan = plan;
-      std::vector<int> round_branches = branches;
-      std::optional<SweepWorkspace> round_sweeps;
-      std::optional<NewtonWorkspace> round_newton;
-      if (round > 0) {
-        forward_kinematics(chain, ws, q_start);
-        round_plan = plan_sweep(chain, eq, ws);
-        round_branches.clear();
-        round_sweeps.emplace(chain, eq);
-        round_newton.emplace(chain, eq);
-      }
-      Candidate c = converge(scene, eq, round_plan, round > 0 ? *round_sweeps : sweeps,
-                             round > 0 ? *round_newton : newton, q_start, round_branches, options);
-      ++out.candidates;
-      if (out.candidates == 1) {
-        out.iterations = c.result.iterations;
-        out.history = c.result.history;
-      }
-      const double residual = std::max(c.result.position_residual, c.result.orientation_residual);
-      if (c.result.status != SolveStatus::converged) {
-        std::ostringstream why;
-        why.precision(3);
-        why << "the equations did not converge (" << to_string(c.result.status) << "): best residual "
-            << c.result.position_residual << " m, " << c.result.orientation_residual << " rad";
-        note_failure(residual, why.str());
-        break;
-      }
-      IkSolution solution;
-      solution.q = c.result.q;
-      solution.report = check_configuration(scene, ws, c.result.q);
-      solution.iterations = c.result.iterations;
-      solution.branch = branch_text(plan, branches);
-      if (solution.report.valid) {
-        const bool duplicate = std::any_of(out.solutions.begin(), out.solutions.end(),
-                                           [&](const IkSolution& s) { return same_configuration(s.q, solution.q); });
-        if (!duplicate) out.solutions.push_back(std::move(solution));
-        break;
-      }
-      bool added = false;
-      for (const ObstacleClearance& o : solution.report.obstacles) {
-        if (o.clearance < scene.solver.margin) added |= add_contact(eq, scene, o.obstacle, o.link, contact_gap);
-      }
-      if (!added) {
-        note_failure(0.0, "converged, but not valid: " + solution.report.problems.front());
-        break;
-      }
-      note_failure(0.0, "converged, but not valid after " + std::to_string(round + 1) +
-                            " contact rounds: " + solution.report.problems.front());
-      q_start = c.result.q;
+  std::string plan_failure;
+
+  // Initial values, tried in turn until one converges to a valid solution:
+  // the backbone through the openings, the user's start itself, then the backbone bulged the
+  // other ways (turned about each piece's chord by 90, 180 and 270 degrees).
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const Eigen::VectorXd initial = seed == 1 ? start : initial_value(scene, equations, ws, start, seed == 0 ? 0 : seed - 1);
+    if (seed == 0) out.initial = initial;
+    forward_kinematics(chain, ws, initial);
+    const SweepPlan plan = plan_sweep(chain, equations, ws);
+    if (seed == 0) {
+      out.plan = describe(plan, equations, scene);
+      plan_failure = plan.failure;
     }
-    if (!options.all && !out.solutions.empty()) break;
+    // Branch combinations of the first sweep (first seed, --all): block b takes branch digits[b].
+    std::vector<std::vector<int>> combinations;
+    if (!options.all || options.method == IkMethod::newton || seed > 0) {
+      combinations.push_back({});
+    } else {
+      std::vector<int> counts(plan.blocks.size(), 1);
+      for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
+        counts[b] = std::max(1, branch_count(chain, equations, plan, b, ws, initial));
+      }
+      std::vector<int> digits(plan.blocks.size(), 0);
+      while (static_cast<int>(combinations.size()) < options.max_candidates) {
+        combinations.push_back(digits);
+        std::size_t b = 0;
+        for (; b < digits.size(); ++b) {
+          if (++digits[b] < counts[b]) break;
+          digits[b] = 0;
+        }
+        if (b == digits.size()) break;
+      }
+    }
+    for (const auto& branches : combinations) {
+      ConstraintEquations eq = equations;
+      Eigen::VectorXd q_start = initial;
+      for (int round = 0; round < kContactRounds; ++round) {
+        SweepPlan round_plan = plan;
+        std::vector<int> round_branches = branches;
+        std::optional<SweepWorkspace> round_sweeps;
+        std::optional<NewtonWorkspace> round_newton;
+        if (round > 0) {
+          forward_kinematics(chain, ws, q_start);
+          round_plan = plan_sweep(chain, eq, ws);
+          round_branches.clear();
+          round_sweeps.emplace(chain, eq);
+          round_newton.emplace(chain, eq);
+        }
+        Candidate c = converge(scene, eq, round_plan, round > 0 ? *round_sweeps : sweeps,
+                               round > 0 ? *round_newton : newton, q_start, round_branches, options);
+        ++out.candidates;
+        if (out.candidates == 1) {
+          out.iterations = c.result.iterations;
+          out.history = c.result.history;
+        }
+        const double residual = std::max(c.result.position_residual, c.result.orientation_residual);
+        if (c.result.status != SolveStatus::converged) {
+          std::ostringstream why;
+          why.precision(3);
+          why << "the equations did not converge (" << to_string(c.result.status) << "): best residual "
+              << c.result.position_residual << " m, " << c.result.orientation_residual << " rad";
+          note_failure(residual, why.str());
+          break;
+        }
+        IkSolution solution;
+        solution.q = c.result.q;
+        solution.report = check_configuration(scene, ws, c.result.q);
+        solution.iterations = c.result.iterations;
+        solution.branch = (seed == 0 ? "" : "seed " + std::to_string(seed) + ": ") + branch_text(plan, branches);
+        if (solution.report.valid) {
+          const bool duplicate = std::any_of(out.solutions.begin(), out.solutions.end(),
+                                             [&](const IkSolution& s) { return same_configuration(s.q, solution.q); });
+          if (!duplicate) out.solutions.push_back(std::move(solution));
+          break;
+        }
+        bool added = false;
+        for (const ObstacleClearance& o : solution.report.obstacles) {
+          if (o.clearance < scene.solver.margin) added |= add_contact(eq, scene, o.obstacle, o.link, contact_gap);
+        }
+        if (solution.report.self_clearance < 0.0) {
+          added |= add_self_contact(eq, scene, solution.report.self_pair_first, solution.report.self_pair_second,
+                                    contact_gap);
+        }
+        if (!added) {
+          note_failure(0.0, "converged, but not valid: " + solution.report.problems.front());
+          break;
+        }
+        note_failure(0.0, "converged, but not valid after " + std::to_string(round + 1) +
+                              " contact rounds: " + solution.report.problems.front());
+        q_start = c.result.q;
+      }
+      if (!options.all && !out.solutions.empty()) break;
+    }
+    // --all enumerates the branches of the first initial value; the others are only fallbacks.
+    if (!out.solutions.empty()) break;
   }
   std::stable_sort(out.solutions.begin(), out.solutions.end(), [](const IkSolution& a, const IkSolution& b) {
     return a.report.min_clearance > b.report.min_clearance;
   });
   if (out.solutions.empty()) {
-    out.failure = (plan.failure.empty() ? "" : plan.failure + "; ") + best_problem;
+    out.failure = (plan_failure.empty() ? "" : plan_failure + "; ") + best_problem;
   }
   out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
   return out;

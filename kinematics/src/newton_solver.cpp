@@ -22,7 +22,13 @@ NewtonWorkspace::NewtonWorkspace(const Chain& chain, const ConstraintEquations& 
       normal_matrix(equations.rows(), equations.rows()),
       multipliers(equations.rows()),
       step(chain.dof()),
-      factor(equations.rows()) {}
+      factor(equations.rows()),
+      centring(static_cast<Eigen::Index>(equations.passages.size())),
+      centring_jacobian(static_cast<Eigen::Index>(equations.passages.size()), chain.dof()),
+      projected(static_cast<Eigen::Index>(equations.passages.size()), chain.dof()),
+      secondary_normal(static_cast<Eigen::Index>(equations.passages.size()),
+                       static_cast<Eigen::Index>(equations.passages.size())),
+      secondary_factor(static_cast<Eigen::Index>(equations.passages.size())) {}
 
 void residual_norms(const ConstraintEquations& equations, const Eigen::Ref<const Eigen::VectorXd>& r,
                     double& position, double& orientation) {
@@ -52,6 +58,8 @@ SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equation
   SolveResult result;
   result.q = q0;
   const int n = chain.dof();
+  const bool secondary = options.centre_passages && !equations.passages.empty();
+  int extra = 0;
   for (int iteration = 0;; ++iteration) {
     forward_kinematics(chain, ws.kinematics, result.q);
     evaluate_residual(equations, ws.kinematics, ws.residual);
@@ -62,13 +70,16 @@ SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equation
       result.status = SolveStatus::diverged;
       return result;
     }
-    if (result.position_residual <= options.tolerance.position &&
-        result.orientation_residual <= options.tolerance.orientation) {
+    const bool primary_done = result.position_residual <= options.tolerance.position &&
+                              result.orientation_residual <= options.tolerance.orientation;
+    if (secondary) evaluate_centering(equations, chain, ws.kinematics, ws.centring, ws.centring_jacobian);
+    if (primary_done && (!secondary || ws.centring.cwiseAbs().maxCoeff() <= options.tolerance.position ||
+                         extra++ >= options.extra_iterations)) {
       result.status = SolveStatus::converged;
       return result;
     }
     if (iteration == options.max_iterations) {
-      result.status = SolveStatus::max_iterations;
+      result.status = primary_done ? SolveStatus::converged : SolveStatus::max_iterations;
       return result;
     }
     evaluate_jacobian(equations, chain, ws.kinematics, ws.jacobian);
@@ -81,6 +92,18 @@ SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equation
     }
     ws.multipliers = ws.factor.solve(ws.residual);
     ws.step.noalias() = -ws.jacobian.transpose() * ws.multipliers;
+    // Only near the solution: far from it the damped null space is too rough a guide.
+    const bool near = std::max(result.position_residual, result.orientation_residual) < 1e-3;
+    if (secondary && near && ws.centring.cwiseAbs().maxCoeff() > 0.0) {
+      // A = J2 - (J2 J^T) (J J^T + lambda^2)^-1 J: the secondary rows seen through the null space.
+      ws.projected = ws.centring_jacobian;
+      ws.projected.noalias() -= (ws.centring_jacobian * ws.jacobian.transpose()) * ws.factor.solve(ws.jacobian);
+      ws.centring.noalias() += ws.centring_jacobian * ws.step;
+      ws.secondary_normal.noalias() = ws.projected * ws.projected.transpose();
+      ws.secondary_normal.diagonal().array() += 1e-6;
+      ws.secondary_factor.compute(ws.secondary_normal);
+      ws.step.noalias() -= ws.projected.transpose() * ws.secondary_factor.solve(ws.centring);
+    }
     const double largest = ws.step.cwiseAbs().maxCoeff();
     if (largest > options.max_step) ws.step *= options.max_step / largest;
     result.q += ws.step;

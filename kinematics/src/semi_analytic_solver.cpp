@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 namespace rrsim {
 namespace {
@@ -128,9 +129,14 @@ bool solve_block(const Chain& chain, const ConstraintEquations& equations, const
     case BlockKind::contact: {
       const ContactEquations& c = equations.contacts[block.contact];
       const analytic::LinkLine link = link_line(chain, ws, c.link);
-      const auto list = c.ball ? analytic::ball_contact(joint_line(ws, J[0]), link, c.ball->center, c.distance)
-                               : analytic::pillar_contact(joint_line(ws, J[0]), link, c.pillar->point,
-                                                          c.pillar->direction, c.distance);
+      // The contact keeps the link's capsule `distance - radius` clear of the solid: its axis line at
+      // ball radius + that from the centre (or pillar radius + that from the pillar's axis).
+      const double clear = c.distance;
+      const auto* ball = std::get_if<Ball>(c.obstacle);
+      const auto* pillar = std::get_if<Pillar>(c.obstacle);
+      const auto list = ball ? analytic::ball_contact(joint_line(ws, J[0]), link, ball->center, ball->radius + clear)
+                             : analytic::pillar_contact(joint_line(ws, J[0]), link, pillar->point, pillar->direction,
+                                                        pillar->radius + clear);
       if (count) {
         *count = list.size();
         return !list.empty();

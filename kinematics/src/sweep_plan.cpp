@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <variant>
 
 namespace rrsim {
 namespace {
@@ -142,6 +143,8 @@ SweepPlan plan_sweep(const Chain& chain, const ConstraintEquations& equations, c
 
   for (std::size_t c = 0; c < equations.contacts.size(); ++c) {
     const ContactEquations& contact = equations.contacts[c];
+    // Balls and pillars have the paper's closed form; walls and links are left to the Newton finish.
+    if (!contact.obstacle || std::holds_alternative<Wall>(*contact.obstacle)) continue;
     const Vec3 middle = 0.5 * (ws.points[contact.link] + ws.points[contact.link + 1]);
     const int k = nearest_free(used, contact.link, 0.02, [&](int j) { return point_leverage(ws, j, middle, Vec3::Zero()); });
     if (k < 0) continue;  // the Newton finish still sees the contact's equation
@@ -255,7 +258,7 @@ std::string describe(const SweepPlan& plan, const ConstraintEquations& equations
     }
     if (block.contact >= 0) {
       const ContactEquations& c = equations.contacts[block.contact];
-      out << " " << scene.obstacles[c.obstacle].name << " by L" << c.link;
+      out << " " << scene.obstacles[c.obstacle_index].name << " by L" << c.link;
     }
     out << " (";
     for (int k = 0; k < block.joint_count; ++k) out << (k ? ", J" : "J") << block.joints[k] + 1;

@@ -43,8 +43,9 @@ struct BackboneKey {
 std::vector<BackboneKey> backbone_keys(const Chain& chain, const ConstraintEquations& equations,
                                        const KinematicsWorkspace& ws, int end_point_index, const Vec3& end_target);
 
-/// The curve through the keys, each piece as long as the links between its two keys.
-BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& keys);
+/// The curve through the keys, each piece as long as the links between its two keys; each
+/// piece's bulge is turned about its chord by `bulge_turn` quarter turns (0: the natural way).
+BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& keys, int bulge_turn = 0);
 
 /// Lays joints 0 .. last_joint (0-based) along `curve` from `q` (joints beyond are kept):
 /// each joint turns its link towards the planned curve point of the next joint (so that a

@@ -15,9 +15,11 @@
 ///                                J_M on the gap's centre plane and L_M parallel to it
 /// - thin gap (1 row, m):         u.(x - o), the crossing on the gap's centre line
 ///
-/// - contact (1 row, m):          dist(L, ball centre or pillar axis) - D, the paper's contact
-///                                limit (II.B.1-2) with D = link radius + obstacle radius + gap;
-///                                added only for a ball or pillar that a candidate touched
+/// - contact (1 row, m):          sd(L, solid) - D with sd the signed segment distance
+///                                (clearance.hpp) and D = link radius + gap, or dist(L, L') - D
+///                                for two links; the paper's contact limit (II.B.1-2), added only
+///                                for what a candidate touched. Its Jacobian row is the solid's
+///                                distance gradient at the closest point dotted with that point's velocity.
 ///
 /// Which side of the wall J_M and J_(M+1) lie on is not an equation: the validity test decides.
 
@@ -42,13 +44,14 @@ struct PassageEquations {
   int rows() const;
 };
 
-/// A contact limit: link `link` kept at `distance` from a ball's centre or a pillar's axis.
+/// A contact limit (the paper's II.B.1-2, for any solid): link `link` kept at signed distance
+/// `distance` from an obstacle solid, or its axis at `distance` from link `other_link`'s axis.
 struct ContactEquations {
-  std::size_t obstacle = 0;
   int link = 0;
-  double distance = 0.0;
-  const Ball* ball = nullptr;      ///< one of ball and pillar is set
-  const Pillar* pillar = nullptr;
+  const Obstacle* obstacle = nullptr;  ///< null for a contact with another link
+  std::size_t obstacle_index = 0;      ///< index into Scene::obstacles when `obstacle` is set
+  int other_link = -1;                 ///< the other link of a self contact
+  double distance = 0.0;               ///< metres: link radius (twice for a self contact) plus a gap
 };
 
 /// All equations of a problem. Build with make_equations(); rows() is their total count.
@@ -71,9 +74,12 @@ struct ConstraintEquations {
 /// (choose another with select_opening()). `scene` must outlive the result.
 ConstraintEquations make_equations(const Scene& scene);
 
-/// Adds the contact limit of `link` with ball or pillar `obstacle` at clearance `gap` beyond touching.
-/// Returns false (and adds nothing) for a wall or a contact already present.
+/// Adds the contact limit of `link` with obstacle `obstacle` at clearance `gap` beyond touching.
+/// Returns false (and adds nothing) when that contact is present already.
 bool add_contact(ConstraintEquations& equations, const Scene& scene, std::size_t obstacle, int link, double gap);
+
+/// Adds the contact limit between links `link` and `other_link` at clearance `gap`.
+bool add_self_contact(ConstraintEquations& equations, const Scene& scene, int link, int other_link, double gap);
 
 /// Points a passage at opening `index` of its wall, updating its model and centre.
 void select_opening(PassageEquations& passage, std::size_t index, double link_radius);
@@ -85,6 +91,14 @@ void evaluate_residual(const ConstraintEquations& equations, const KinematicsWor
 /// Stacked Jacobian dr/dq (rows() x n) at the configuration in `ws`.
 void evaluate_jacobian(const ConstraintEquations& equations, const Chain& chain, const KinematicsWorkspace& ws,
                        Eigen::Ref<Eigen::MatrixXd> J);
+
+/// Secondary rows, one per passage, for the null space of the primary ones (task priority):
+///   c_k = n.(m_M - o) - clamp(n.(m_M - o), -h, h),  m_M the midpoint of L_M,
+///   h = (l_M - thickness) / 2 - radius / 2 (a dead zone: zero while the link spans the wall with room).
+/// Driven to zero by the redundant joints, it keeps J_M before the wall and J_(M+1) after it,
+/// where the passage equations alone would let the link slide along the opening's axis.
+void evaluate_centering(const ConstraintEquations& equations, const Chain& chain, const KinematicsWorkspace& ws,
+                        Eigen::Ref<Eigen::VectorXd> c, Eigen::Ref<Eigen::MatrixXd> J);
 
 /// Rotation vector (axis times angle) of R, accurate near 0 and pi.
 Vec3 rotation_log(const Eigen::Matrix3d& R);

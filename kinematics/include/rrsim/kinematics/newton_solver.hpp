@@ -4,9 +4,11 @@
 /// (constraint_equations.hpp). Each iteration takes the minimum-norm step
 ///   dq = -J^T (J J^T + lambda^2 I)^(-1) r,   lambda^2 = damping * |r|^2,
 /// so the damping vanishes near the solution (quadratic convergence) and keeps the step
-/// bounded near singularities; the step is scaled so that no joint moves more than
-/// max_step, and the result is clamped to the joint limits. All buffers live in the
-/// workspace: no allocation per iteration.
+/// bounded near singularities. The redundant joints then serve the secondary rows (the
+/// passage links' centring, evaluate_centering()) in the primary rows' null space:
+///   A = J_2 (I - J^T (J J^T + lambda^2 I)^(-1) J),  dq += -A^T (A A^T + mu I)^(-1) (c + J_2 dq).
+/// The step is scaled so that no joint moves more than max_step, and the result is clamped to
+/// the joint limits. All buffers live in the workspace: no allocation per iteration.
 
 #include "rrsim/kinematics/constraint_equations.hpp"
 #include "rrsim/kinematics/solve_result.hpp"
@@ -22,6 +24,8 @@ struct NewtonOptions {
   double damping = 1e-2;   ///< lambda^2 = damping |r|^2
   double max_step = 0.35;  ///< radians per joint per iteration
   bool record_history = false;
+  bool centre_passages = true;  ///< use the redundant joints for the secondary rows
+  int extra_iterations = 8;     ///< after the primary rows converge, at most this many for the secondary
 };
 
 /// Preallocated buffers for one chain and one set of equations.
@@ -35,6 +39,11 @@ struct NewtonWorkspace {
   Eigen::VectorXd multipliers;
   Eigen::VectorXd step;
   Eigen::LLT<Eigen::MatrixXd> factor;
+  Eigen::VectorXd centring;           ///< secondary residual, one row per passage
+  Eigen::MatrixXd centring_jacobian;
+  Eigen::MatrixXd projected;          ///< A, the secondary Jacobian in the primary null space
+  Eigen::MatrixXd secondary_normal;
+  Eigen::LLT<Eigen::MatrixXd> secondary_factor;
 };
 
 /// Largest metric and angular entries of a stacked residual (rows per constraint_equations.hpp).
