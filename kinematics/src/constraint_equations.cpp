@@ -36,7 +36,8 @@ void passage_residual(const PassageEquations& eq, const KinematicsWorkspace& ws,
   const Vec3 d = link_direction(ws, eq.link);
   switch (eq.model) {
     case PassageModel::thick_hole:
-      r << wall.u.dot(p - eq.center), wall.v.dot(p - eq.center), wall.u.dot(d), wall.v.dot(d);
+      if (eq.point_rows) r << wall.u.dot(p - eq.center), wall.v.dot(p - eq.center), wall.u.dot(d), wall.v.dot(d);
+      else r << wall.u.dot(d), wall.v.dot(d);
       break;
     case PassageModel::thin_hole: {
       const Vec3 x = crossing(eq, ws).x;
@@ -44,7 +45,8 @@ void passage_residual(const PassageEquations& eq, const KinematicsWorkspace& ws,
       break;
     }
     case PassageModel::thick_gap:
-      r << wall.u.dot(p - eq.center), wall.u.dot(d);
+      if (eq.point_rows) r << wall.u.dot(p - eq.center), wall.u.dot(d);
+      else r << wall.u.dot(d);
       break;
     case PassageModel::thin_gap:
       r << wall.u.dot(crossing(eq, ws).x - eq.center);
@@ -71,10 +73,12 @@ void passage_jacobian(const PassageEquations& eq, const KinematicsWorkspace& ws,
     const Vec3 dd = w.cross(d);
     switch (eq.model) {
       case PassageModel::thick_hole:
-        J.col(j) << wall.u.dot(dp), wall.v.dot(dp), wall.u.dot(dd), wall.v.dot(dd);
+        if (eq.point_rows) J.col(j) << wall.u.dot(dp), wall.v.dot(dp), wall.u.dot(dd), wall.v.dot(dd);
+        else J.col(j) << wall.u.dot(dd), wall.v.dot(dd);
         break;
       case PassageModel::thick_gap:
-        J.col(j) << wall.u.dot(dp), wall.u.dot(dd);
+        if (eq.point_rows) J.col(j) << wall.u.dot(dp), wall.u.dot(dd);
+        else J.col(j) << wall.u.dot(dd);
         break;
       case PassageModel::thin_hole:
       case PassageModel::thin_gap: {
@@ -114,12 +118,18 @@ double contact_residual(const ContactEquations& c, const KinematicsWorkspace& ws
   const Segment link = link_segment(ws, c.link);
   const double d = c.obstacle ? signed_distance(link, *c.obstacle).distance
                               : segment_segment_distance(link, link_segment(ws, c.other_link)).distance;
-  return d - c.distance;
+  // One-sided: a contact only pushes while the link is nearer than its limit, so a contact that is
+  // kept costs no degree of freedom (an active set, as the inequality it is).
+  return std::min(0.0, d - c.distance);
 }
 
 void contact_jacobian(const ContactEquations& c, const KinematicsWorkspace& ws, int dof,
                       Eigen::Ref<Eigen::MatrixXd> J) {
   const Segment link = link_segment(ws, c.link);
+  if (contact_residual(c, ws) >= 0.0) {
+    J.setZero();
+    return;
+  }
   if (c.obstacle) {
     const Vec3 p = link.a + signed_distance(link, *c.obstacle).t * (link.b - link.a);
     const Vec3 g = distance_gradient(*c.obstacle, p);
@@ -134,6 +144,23 @@ void contact_jacobian(const ContactEquations& c, const KinematicsWorkspace& ws, 
   for (int j = 0; j < dof; ++j) {
     J(0, j) = n.dot(point_velocity(ws, j, c.link, p) - point_velocity(ws, j, c.other_link, o));
   }
+}
+
+/// Whether the wrist centre lies on link L_M's axis line whatever the joints do: an R P R wrist
+/// centred at J_(n-1) and only R joints (turning about the line itself) between L_M and it.
+/// Then the goal fixes a point of that line, and a thick passage's point rows follow from the
+/// pose and direction rows: kept, they would make the Jacobian rank-deficient everywhere.
+bool on_wrist_centre_line(const Scene& scene, const ConstraintEquations& eq, int link) {
+  const auto& axes = scene.robot.axes;
+  const int n = scene.robot.dof();
+  if (!eq.orientation || n < 3 || axes[n - 3] != JointAxis::z || axes[n - 2] == JointAxis::z || axes[n - 1] != JointAxis::z) {
+    return false;
+  }
+  if (link + 1 > n - 1) return false;
+  for (int joint = link + 1; joint <= n - 2; ++joint) {  // joints J_(M+1) .. J_(n-2), 1-based
+    if (axes[joint - 1] != JointAxis::z) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -171,9 +198,9 @@ bool add_self_contact(ConstraintEquations& equations, const Scene& scene, int li
 
 int PassageEquations::rows() const {
   switch (model) {
-    case PassageModel::thick_hole: return 4;
+    case PassageModel::thick_hole: return point_rows ? 4 : 2;
     case PassageModel::thin_hole: return 2;
-    case PassageModel::thick_gap: return 2;
+    case PassageModel::thick_gap: return point_rows ? 2 : 1;
     case PassageModel::thin_gap: return 1;
   }
   return 0;
@@ -224,6 +251,7 @@ ConstraintEquations make_equations(const Scene& scene) {
     p.obstacle = passage.obstacle;
     p.wall = wall;
     select_opening(p, 0, scene.robot.radius);
+    p.point_rows = !on_wrist_centre_line(scene, eq, passage.link);
     eq.passages.push_back(p);
   }
   return eq;

@@ -116,10 +116,19 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   IkResult out;
   const Chain& chain = scene.robot;
-  const ConstraintEquations equations = make_equations(scene);
-  SweepWorkspace sweeps(chain, equations);
-  NewtonWorkspace newton(chain, equations);
-  KinematicsWorkspace& ws = sweeps.kinematics;
+  const ConstraintEquations exact = make_equations(scene);
+  // The paper's thick model puts a link exactly on the opening's axis; when the goal does not allow
+  // that (the opening has play), the thin model (the link's line through the centre) is tried next.
+  ConstraintEquations relaxed = exact;
+  bool relaxable = false;
+  for (PassageEquations& p : relaxed.passages) {
+    if (p.model == PassageModel::thick_hole || p.model == PassageModel::thick_gap) {
+      p.model = p.model == PassageModel::thick_hole ? PassageModel::thin_hole : PassageModel::thin_gap;
+      p.point_rows = true;
+      relaxable = true;
+    }
+  }
+  KinematicsWorkspace ws(chain);
   const Eigen::VectorXd start = scene.start ? *scene.start : Eigen::VectorXd::Zero(chain.dof());
   out.method = options.method == IkMethod::semi     ? "semi-analytic"
                : options.method == IkMethod::newton ? "newton"
@@ -135,24 +144,28 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
   // An obstacle or link that a candidate touches becomes a contact limit (II.B.1-2), kept at a
   // quarter of the link radius beyond touching; the candidate is converged again from where it is.
   const double contact_gap = std::max(scene.solver.margin, 0.0) + 0.25 * chain.radius;
-  constexpr int kContactRounds = 4;
+  constexpr int kContactRounds = 8;
   std::string plan_failure;
 
   // Initial values, tried in turn until one converges to a valid solution:
   // the backbone through the openings, the user's start itself, then the backbone bulged the
   // other ways (turned about each piece's chord by 90, 180 and 270 degrees).
-  for (int seed = 0; seed < kSeeds; ++seed) {
+  for (int attempt = 0; attempt < (relaxable ? 2 : 1) * kSeeds; ++attempt) {
+    const int seed = attempt % kSeeds;
+    const ConstraintEquations& equations = attempt < kSeeds ? exact : relaxed;
+    SweepWorkspace sweeps(chain, equations);
+    NewtonWorkspace newton(chain, equations);
     const Eigen::VectorXd initial = seed == 1 ? start : initial_value(scene, equations, ws, start, seed == 0 ? 0 : seed - 1);
-    if (seed == 0) out.initial = initial;
+    if (attempt == 0) out.initial = initial;
     forward_kinematics(chain, ws, initial);
     const SweepPlan plan = plan_sweep(chain, equations, ws);
-    if (seed == 0) {
+    if (attempt == 0) {
       out.plan = describe(plan, equations, scene);
       plan_failure = plan.failure;
     }
     // Branch combinations of the first sweep (first seed, --all): block b takes branch digits[b].
     std::vector<std::vector<int>> combinations;
-    if (!options.all || options.method == IkMethod::newton || seed > 0) {
+    if (!options.all || options.method == IkMethod::newton || attempt > 0) {
       combinations.push_back({});
     } else {
       std::vector<int> counts(plan.blocks.size(), 1);
@@ -205,7 +218,8 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
         solution.q = c.result.q;
         solution.report = check_configuration(scene, ws, c.result.q);
         solution.iterations = c.result.iterations;
-        solution.branch = (seed == 0 ? "" : "seed " + std::to_string(seed) + ": ") + branch_text(plan, branches);
+        solution.branch = (attempt == 0 ? "" : "start " + std::to_string(seed) + (attempt >= kSeeds ? " (thin model)" : "") + ": ") +
+                        branch_text(plan, branches);
         if (solution.report.valid) {
           const bool duplicate = std::any_of(out.solutions.begin(), out.solutions.end(),
                                              [&](const IkSolution& s) { return same_configuration(s.q, solution.q); });

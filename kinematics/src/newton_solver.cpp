@@ -45,7 +45,10 @@ void residual_norms(const ConstraintEquations& equations, const Eigen::Ref<const
   }
   for (const PassageEquations& p : equations.passages) {
     // Thick passages put their direction rows last; every other row is in metres.
-    const int metric_rows = p.model == PassageModel::thick_hole ? 2 : (p.model == PassageModel::thick_gap ? 1 : p.rows());
+    const int metric_rows = !p.point_rows                          ? 0
+                            : p.model == PassageModel::thick_hole ? 2
+                            : p.model == PassageModel::thick_gap  ? 1
+                                                                  : p.rows();
     position = std::max(position, r.segment(row, metric_rows).norm());
     if (metric_rows < p.rows()) orientation = std::max(orientation, r.segment(row + metric_rows, p.rows() - metric_rows).norm());
     row += p.rows();

@@ -15,9 +15,9 @@
 ///                                J_M on the gap's centre plane and L_M parallel to it
 /// - thin gap (1 row, m):         u.(x - o), the crossing on the gap's centre line
 ///
-/// - contact (1 row, m):          sd(L, solid) - D with sd the signed segment distance
+/// - contact (1 row, m):          min(0, sd(L, solid) - D) with sd the signed segment distance
 ///                                (clearance.hpp) and D = link radius + gap, or dist(L, L') - D
-///                                for two links; the paper's contact limit (II.B.1-2), added only
+///                                for two links (one-sided: zero once clear); the paper's contact limit (II.B.1-2), added only
 ///                                for what a candidate touched. Its Jacobian row is the solid's
 ///                                distance gradient at the closest point dotted with that point's velocity.
 ///
@@ -40,6 +40,7 @@ struct PassageEquations {
   std::size_t obstacle = 0;
   const Wall* wall = nullptr;
   std::size_t opening = 0;     ///< index into wall->openings
+  bool point_rows = true;      ///< thick passages: false when the goal already fixes J_M's line (see .cpp)
   Vec3 center = Vec3::Zero();  ///< the opening's centre o on the mid-plane (gap: on its centre line)
   int rows() const;
 };
