@@ -25,6 +25,7 @@ NewtonWorkspace::NewtonWorkspace(const Chain& chain, const ConstraintEquations& 
       factor(equations.rows()),
       centring(static_cast<Eigen::Index>(equations.passages.size())),
       centring_jacobian(static_cast<Eigen::Index>(equations.passages.size()), chain.dof()),
+      cross(equations.rows(), static_cast<Eigen::Index>(equations.passages.size())),
       projected(static_cast<Eigen::Index>(equations.passages.size()), chain.dof()),
       secondary_normal(static_cast<Eigen::Index>(equations.passages.size()),
                        static_cast<Eigen::Index>(equations.passages.size())),
@@ -98,9 +99,12 @@ SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equation
     // Only near the solution: far from it the damped null space is too rough a guide.
     const bool near = std::max(result.position_residual, result.orientation_residual) < 1e-3;
     if (secondary && near && ws.centring.cwiseAbs().maxCoeff() > 0.0) {
-      // A = J2 - (J2 J^T) (J J^T + lambda^2)^-1 J: the secondary rows seen through the null space.
+      // A = J2 - (J2 J^T) (J J^T + lambda^2)^-1 J: the secondary rows seen through the null space,
+      // computed as J2 - Y^T J with Y = (J J^T + lambda^2)^-1 (J J2^T), a few columns only.
+      ws.cross.noalias() = ws.jacobian * ws.centring_jacobian.transpose();
+      ws.factor.solveInPlace(ws.cross);
       ws.projected = ws.centring_jacobian;
-      ws.projected.noalias() -= (ws.centring_jacobian * ws.jacobian.transpose()) * ws.factor.solve(ws.jacobian);
+      ws.projected.noalias() -= ws.cross.transpose() * ws.jacobian;
       ws.centring.noalias() += ws.centring_jacobian * ws.step;
       ws.secondary_normal.noalias() = ws.projected * ws.projected.transpose();
       ws.secondary_normal.diagonal().array() += 1e-6;

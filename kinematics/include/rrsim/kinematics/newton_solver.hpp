@@ -41,6 +41,7 @@ struct NewtonWorkspace {
   Eigen::LLT<Eigen::MatrixXd> factor;
   Eigen::VectorXd centring;           ///< secondary residual, one row per passage
   Eigen::MatrixXd centring_jacobian;
+  Eigen::MatrixXd cross;              ///< (J J^T + lambda^2)^-1 J J2^T
   Eigen::MatrixXd projected;          ///< A, the secondary Jacobian in the primary null space
   Eigen::MatrixXd secondary_normal;
   Eigen::LLT<Eigen::MatrixXd> secondary_factor;
