@@ -4,6 +4,7 @@ add_executable(rrsim
   main.cpp
   check_command.cpp
   solve_command.cpp
+  render_command.cpp
   configuration_argument.cpp)
 target_link_libraries(rrsim PRIVATE rrsim::import rrsim::export CLI11::CLI11 rrsim_warnings)
 install(TARGETS rrsim EXPORT rrsimTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

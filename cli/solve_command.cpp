@@ -1,5 +1,7 @@
 #include "solve_command.hpp"
 
+#include "render_command.hpp"
+
 #include "rrsim/export/atomic_file.hpp"
 #include "rrsim/export/solutions_json.hpp"
 #include "rrsim/import/input_error.hpp"
@@ -14,6 +16,7 @@ namespace {
 struct SolveOptions {
   std::string scene;
   std::string json;
+  std::string render;
   IkMethod method = IkMethod::automatic;
   bool all = false;
 };
@@ -30,6 +33,7 @@ int run_solve(const SolveOptions& options) {
   ik.all = options.all;
   const IkResult result = solve_ik(scene, ik);
   if (!options.json.empty()) write_file_atomically(options.json, solutions_json(scene, result));
+  if (!options.render.empty()) render_solve_pictures(scene, result, options.method, options.render);
   std::cout << solutions_summary(scene, result);
   if (result.solutions.empty()) {
     std::cerr << "rrsim: " << scene.source.string() << ": no solution: " << result.failure << "\n";
@@ -50,6 +54,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   solve->add_option("--method", options->method, "auto (default), semi (the paper's sweeps) or newton")
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
   solve->add_option("--json", options->json, "write rrsim-solutions/1 to this file");
+  solve->add_option("--render", options->render, "write scene.png and convergence.png into this folder");
   solve->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }
 

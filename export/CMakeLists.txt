@@ -1,3 +1,4 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 rrsim_add_layer(export
   SOURCES
     src/atomic_file.cpp
@@ -5,5 +6,13 @@ rrsim_add_layer(export
     src/solutions_json.cpp
     src/urdf_export.cpp
     src/scene_writer.cpp
+    src/render_image.cpp
+    src/render_projection.cpp
+    src/render_labels.cpp
+    src/render_canvas.cpp
+    src/render_scene.cpp
+    src/render_convergence.cpp
+    src/render_path.cpp
   PUBLIC_DEPENDS rrsim::kinematics
-  PRIVATE_DEPENDS nlohmann_json::nlohmann_json yaml-cpp)
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json yaml-cpp ${OpenCV_LIBS})
+target_include_directories(rrsim_export SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
