@@ -10,6 +10,7 @@ rrsim_add_layer(kinematics
     src/sweep_plan.cpp
     src/semi_analytic_solver.cpp
     src/ik_solver.cpp
+    src/passage_choice.cpp
     src/analytic/trig_roots.cpp
     src/analytic/joint_geometry.cpp
     src/analytic/obstacle_constraints.cpp

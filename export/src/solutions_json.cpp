@@ -40,6 +40,7 @@ std::string solutions_json(const Scene& scene, const IkResult& result) {
                           {"candidates", result.candidates},
                           {"method", result.method},
                           {"plan", result.plan}}}};
+  if (!result.passages.empty()) doc["stats"]["passages"] = result.passages;
   if (!result.failure.empty()) doc["failure"] = result.failure;
   return doc.dump(2) + "\n";
 }
@@ -51,6 +52,7 @@ std::string solutions_summary(const Scene& scene, const IkResult& result) {
       << (result.solutions.size() == 1 ? "" : "s") << " (" << result.method << ", " << result.candidates
       << " candidate" << (result.candidates == 1 ? "" : "s") << ", " << result.solve_us << " us)\n";
   out << "  joints: " << result.plan << "\n";
+  if (!result.passages.empty()) out << "  passages " << result.passages << "\n";
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
     const IkSolution& s = result.solutions[k];
     out << "  #" << k + 1 << ": clearance " << s.report.min_clearance << " m, pose error " << s.report.position_error

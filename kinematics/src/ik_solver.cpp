@@ -1,6 +1,7 @@
 #include "rrsim/kinematics/ik_solver.hpp"
 
 #include "rrsim/kinematics/backbone.hpp"
+#include "rrsim/kinematics/passage_choice.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -112,9 +113,10 @@ const char* to_string(IkMethod method) {
   return "unknown";
 }
 
-IkResult solve_ik(const Scene& scene, const IkOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  IkResult out;
+namespace {
+
+/// Solves with the scene's passages as they are; fills everything of `out` but the time.
+void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult& out) {
   const Chain& chain = scene.robot;
   const ConstraintEquations exact = make_equations(scene);
   // The paper's thick model puts a link exactly on the opening's axis; when the goal does not allow
@@ -253,8 +255,40 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
   if (out.solutions.empty()) {
     out.failure = (plan_failure.empty() ? "" : plan_failure + "; ") + best_problem;
   }
+}
+
+}  // namespace
+
+IkResult solve_ik(const Scene& scene, const IkOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  IkResult out;
+  const std::vector<Passage> chosen = choose_passages(scene);
+  if (!scene.passages.empty() || chosen.empty()) {
+    solve_with_passages(scene, options, out);
+  } else {
+    // Without declared passages the walls between base and goal get theirs automatically; the
+    // proportional choice lags (a chain winds more than the straight polyline), so first every
+    // passage one link later than proportional, then as proportional, two later, one earlier.
+    Scene with_passages = scene;
+    for (int shift : {1, 0, 2, -1}) {
+      with_passages.passages = chosen;
+      bool fits = true;
+      for (Passage& p : with_passages.passages) {
+        p.link += shift;
+        fits = fits && p.link >= 1 && p.link <= scene.robot.dof() - 3;
+      }
+      if (!fits) continue;
+      IkResult attempt;
+      solve_with_passages(with_passages, options, attempt);
+      attempt.passages = "chosen automatically: " + describe_passages(scene, with_passages.passages);
+      const bool solved = !attempt.solutions.empty();
+      if (solved || out.passages.empty()) out = std::move(attempt);
+      if (solved) break;
+    }
+  }
   out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
   return out;
 }
+
 
 }  // namespace rrsim

@@ -101,3 +101,25 @@ TEST(IkSolver, PositionOnlyGoal) {
 
 }  // namespace
 }  // namespace rrsim
+
+namespace rrsim {
+namespace {
+
+TEST(IkSolver, PassagesAreChosenAutomaticallyWhenTheSceneHasNone) {
+  for (const char* name : {"paper12", "paper14", "six"}) {
+    Scene scene = testing::load_sample(name);
+    const std::size_t walls = scene.passages.size();
+    scene.passages.clear();
+    const IkResult result = solve_ik(scene);
+    ASSERT_FALSE(result.solutions.empty()) << name << ": " << result.failure;
+    EXPECT_NE(result.passages.find("chosen automatically"), std::string::npos) << name;
+    // Every wall between base and goal is threaded by the solution, as the validity test checks.
+    EXPECT_EQ(result.solutions.front().report.passages.size(), walls) << name;
+    for (const PassageCheck& p : result.solutions.front().report.passages) {
+      EXPECT_TRUE(p.crosses && p.inside && p.forward) << name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rrsim

@@ -46,6 +46,7 @@ struct IkSolution {
 struct IkResult {
   std::vector<IkSolution> solutions;  ///< valid, distinct, sorted by clearance (largest first)
   std::string plan;                   ///< which joints synthesise which constraint
+  std::string passages;               ///< the passages chosen automatically, when the scene has none
   std::string method;                 ///< "semi-analytic", "newton", "semi-analytic+newton"
   int iterations = 0;                 ///< of the first candidate
   int candidates = 0;                 ///< candidates converged and tested
@@ -55,7 +56,8 @@ struct IkResult {
   Eigen::VectorXd initial;            ///< the analytic initial value
 };
 
-/// Solves the scene's goal and passages from its start (zeros when it has none).
+/// Solves the scene's goal and passages from its start (zeros when it has none). Without
+/// declared passages, those of choose_passages() (passage_choice.hpp) are used and reported.
 IkResult solve_ik(const Scene& scene, const IkOptions& options = {});
 
 }  // namespace rrsim
