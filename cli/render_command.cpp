@@ -109,7 +109,7 @@ void render_solve_pictures(const Scene& scene, const IkResult& result, IkMethod 
   std::vector<ConvergenceCurve> curves{curve_of(scene, IkMethod::semi, "semi-analytic (the paper's sweeps)", style.semi_curve),
                                        curve_of(scene, IkMethod::newton, "Newton (damped least squares)", style.newton_curve)};
   if (method == IkMethod::automatic) {
-    curves.push_back(curve_of(scene, IkMethod::automatic, "auto (2 sweeps, then Newton)", style.other_curve));
+    curves.push_back(curve_of(scene, IkMethod::automatic, "auto (Newton, sweeps as fallback)", style.other_curve));
   }
   const IkOptions defaults;
   write_png(dir / "convergence.png",
