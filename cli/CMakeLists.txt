@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 add_executable(rrsim
   main.cpp
   check_command.cpp
+  export_command.cpp
   solve_command.cpp
   render_command.cpp
   configuration_argument.cpp)

@@ -2,6 +2,7 @@
 // Exit status (spec section 5): 0 done, 1 no solution / not valid, 2 unusable input or usage.
 
 #include "check_command.hpp"
+#include "export_command.hpp"
 #include "render_command.hpp"
 #include "solve_command.hpp"
 #include "rrsim/import/input_error.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   rrsim::cli::add_check_command(app, exit_code);
   rrsim::cli::add_solve_command(app, exit_code);
   rrsim::cli::add_render_command(app, exit_code);
+  rrsim::cli::add_export_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& done) {
