@@ -16,4 +16,7 @@ rrsim_add_layer(kinematics
     src/analytic/obstacle_constraints.cpp
     src/analytic/position_orientation.cpp
     src/scene_generator.cpp
+    src/path_validity.cpp
+    src/path_timing.cpp
+    src/path_planner.cpp
   PUBLIC_DEPENDS rrsim::geometry)

@@ -266,7 +266,7 @@ void evaluate_centering(const ConstraintEquations& equations, const Chain& chain
     const Vec3 middle = 0.5 * (ws.points[p.link] + ws.points[p.link + 1]);
     const Vec3& normal = p.wall->normal;
     const double offset = normal.dot(middle - p.center);
-    const double h = std::max(0.0, 0.5 * (chain.lengths[p.link] - p.wall->thickness) - 0.5 * chain.radius);
+    const double h = std::max(0.0, 0.5 * chain.lengths[p.link] - chain.radius);
     c[static_cast<Eigen::Index>(k)] = offset - std::clamp(offset, -h, h);
     if (std::abs(offset) <= h) continue;
     for (int j = 0; j < n; ++j) J(static_cast<Eigen::Index>(k), j) = normal.dot(point_velocity(ws, j, p.link, middle));

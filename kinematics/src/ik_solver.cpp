@@ -146,7 +146,7 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   // An obstacle or link that a candidate touches becomes a contact limit (II.B.1-2), kept at a
   // quarter of the link radius beyond touching; the candidate is converged again from where it is.
   const double contact_gap = std::max(scene.solver.margin, 0.0) + 0.25 * chain.radius;
-  constexpr int kContactRounds = 8;
+  constexpr int kContactRounds = 4;
   std::string plan_failure;
 
   // Initial values, tried in turn until one converges to a valid solution:

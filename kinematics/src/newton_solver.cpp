@@ -96,9 +96,9 @@ SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equation
     }
     ws.multipliers = ws.factor.solve(ws.residual);
     ws.step.noalias() = -ws.jacobian.transpose() * ws.multipliers;
-    // Only near the solution: far from it the damped null space is too rough a guide.
-    const bool near = std::max(result.position_residual, result.orientation_residual) < 1e-3;
-    if (secondary && near && ws.centring.cwiseAbs().maxCoeff() > 0.0) {
+    // Only once the primary rows hold: before, the damped null space is too rough a guide and the
+    // secondary steps would slow the primary's quadratic convergence.
+    if (secondary && primary_done && ws.centring.cwiseAbs().maxCoeff() > 0.0) {
       // A = J2 - (J2 J^T) (J J^T + lambda^2)^-1 J: the secondary rows seen through the null space,
       // computed as J2 - Y^T J with Y = (J J^T + lambda^2)^-1 (J J2^T), a few columns only.
       ws.cross.noalias() = ws.jacobian * ws.centring_jacobian.transpose();

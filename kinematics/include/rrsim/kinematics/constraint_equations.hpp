@@ -95,7 +95,7 @@ void evaluate_jacobian(const ConstraintEquations& equations, const Chain& chain,
 
 /// Secondary rows, one per passage, for the null space of the primary ones (task priority):
 ///   c_k = n.(m_M - o) - clamp(n.(m_M - o), -h, h),  m_M the midpoint of L_M,
-///   h = (l_M - thickness) / 2 - radius / 2 (a dead zone: zero while the link spans the wall with room).
+///   h = l_M / 2 - radius (a dead zone: zero while the link crosses the mid-plane with room).
 /// Driven to zero by the redundant joints, it keeps J_M before the wall and J_(M+1) after it,
 /// where the passage equations alone would let the link slide along the opening's axis.
 void evaluate_centering(const ConstraintEquations& equations, const Chain& chain, const KinematicsWorkspace& ws,

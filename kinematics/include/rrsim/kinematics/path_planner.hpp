@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// Path generation (the paper's section IV): a path from the scene's start to a goal
+/// solution along which every configuration is valid (spec section 4), as waypoints between
+/// which the robot moves linearly in joint space.
+///
+/// - Pull-back (the paper's method): from the goal solution the arm retreats along its own
+///   body (follow the leader). At retraction d every body point at arc length sigma from J1
+///   is driven towards the point at arc sigma - d of the goal's joint polyline (J1 .. Jn, tip),
+///   weighted by w(sigma - d), a smooth step that is 1 on the part of the polyline from shortly
+///   before the first wall on and fades out before it; the joints whose points are thus free
+///   are pulled weakly towards the start configuration. Each step is damped Gauss-Newton
+///   warm-started from the last waypoint:
+///     min_q  sum_k w_k |p_k(q) - P(sigma_k - d)|^2 + mu^2 |q - q_start|^2.
+///   A step whose segment fails check_motion() is halved. When the tool tip is back on the
+///   base's side of the first wall, the arm connects to the start (below). Returned reversed.
+/// - Waypoints (the paper's method 1): the same connection from start to goal directly.
+/// - Connection: a straight segment where check_motion() proves it; else its midpoint (or, when
+///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
+///   bounded depth.
+/// Events: between consecutive waypoints, each joint (and the tool tip) whose side of a wall's
+/// mid-plane changes inside the wall's extent: "J10 passed through wall2".
+
+#include "rrsim/kinematics/path_timing.hpp"
+#include "rrsim/kinematics/path_validity.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rrsim {
+
+/// Which planner runs.
+enum class PathMethod { pull_back, waypoints };
+
+/// Name as the command spells it: "pull-back", "waypoints".
+const char* to_string(PathMethod method);
+
+/// Options of plan_path().
+struct PathOptions {
+  PathMethod method = PathMethod::pull_back;
+  double step = 0.015;          ///< metres of retraction per pull-back step (halved where a step fails)
+  double min_step = 2e-4;       ///< metres: below this a failing step means stuck
+  double lock_distance = 0.15;  ///< metres before the first wall where the body stops being followed
+  double start_pull = 0.01;     ///< mu, metres per radian: the free joints' pull towards the start
+  int max_depth = 8;            ///< of the connection's subdivision
+  int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
+  std::uint64_t seed = 1;       ///< of those perturbations
+  MotionOptions motion;
+  TimingLimits timing;
+  std::function<void(const std::string&)> progress;  ///< called about once a second while planning
+};
+
+/// How planning ended.
+enum class PathStatus { found, no_goal, stuck };
+
+/// Something that happened on the way to waypoint `index`.
+struct PathEvent {
+  std::size_t index = 0;
+  std::string text;
+};
+
+/// A planned path and what it took.
+struct PathResult {
+  PathStatus status = PathStatus::stuck;
+  std::string method;                     ///< "pull-back" or "waypoints"
+  std::vector<Eigen::VectorXd> waypoints; ///< radians, start first, goal solution last
+  std::vector<double> t;                  ///< seconds (path_timing.hpp)
+  std::vector<PathEvent> events;          ///< in order of index
+  double min_clearance = 0.0;             ///< over every checked sample, metres
+  double joint_length = 0.0;              ///< sum of |q_(k+1) - q_k|, radians
+  double tool_length = 0.0;               ///< length of the tool tip's path, metres
+  double plan_us = 0.0;                   ///< wall time of planning (IK of the goal included)
+  int motion_samples = 0;                 ///< configurations checked on the final segments
+  std::string failure;                    ///< when not found: where it got stuck
+};
+
+/// Plans from scene.start to the scene's first IK solution. Throws std::invalid_argument when
+/// the scene has no start or no goal, or the start is not valid.
+PathResult plan_path(const Scene& scene, const PathOptions& options = {});
+
+/// Plans from scene.start to `goal_q` (a valid goal configuration).
+PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options = {});
+
+/// The events of a path: joints and the tool tip changing sides of a wall inside its extent.
+std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::VectorXd>& waypoints);
+
+}  // namespace rrsim

@@ -1,0 +1,395 @@
+#include "rrsim/kinematics/path_planner.hpp"
+
+#include "rrsim/kinematics/ik_solver.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+
+namespace rrsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A point of the body: on link `link` (1..n), `offset` metres from its proximal joint,
+/// at arc length `arc` from J1.
+struct BodyPoint {
+  int link = 1;
+  double offset = 0.0;
+  double arc = 0.0;
+};
+
+/// A polyline with cumulative arc length.
+struct Polyline {
+  std::vector<Vec3> points;
+  std::vector<double> arc;
+
+  Vec3 at(double s) const {
+    if (s <= 0.0) return points.front();
+    if (s >= arc.back()) return points.back();
+    const auto it = std::upper_bound(arc.begin(), arc.end(), s);
+    const std::size_t k = static_cast<std::size_t>(it - arc.begin());
+    const double span = arc[k] - arc[k - 1];
+    const double f = span > 0.0 ? (s - arc[k - 1]) / span : 0.0;
+    return points[k - 1] + f * (points[k] - points[k - 1]);
+  }
+};
+
+/// Walls of the scene that the goal polyline crosses inside their extent, with the arc length
+/// where it first does.
+struct WallCrossing {
+  std::size_t obstacle = 0;
+  double arc = 0.0;
+};
+
+double smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+bool inside_extent(const Wall& wall, const Vec3& p) {
+  const Vec3 c = wall_coordinates(wall, p);
+  return std::abs(c.x()) <= wall.size.x() / 2 && std::abs(c.y()) <= wall.size.y() / 2;
+}
+
+/// The planner's state for one scene.
+class Planner {
+ public:
+  Planner(const Scene& scene, const PathOptions& options)
+      : scene_(scene), options_(options), ws_(scene.robot), rng_(options.seed), started_(Clock::now()),
+        last_report_(started_) {}
+
+  /// Connects qa to qb by straight segments, appending the waypoints after qa (qb last).
+  bool connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int depth, std::vector<Eigen::VectorXd>& out) {
+    report("connecting, " + std::to_string(out.size()) + " waypoints");
+    const MotionCheck check = check_motion(scene_, ws_, qa, qb, options_.motion);
+    if (check.valid) {
+      out.push_back(qb);
+      return true;
+    }
+    if (depth <= 0) {
+      last_problem_ = check.problem;
+      return false;
+    }
+    const Eigen::VectorXd mid = 0.5 * (qa + qb);
+    const double spread = 0.5 * (qb - qa).cwiseAbs().maxCoeff() + 0.05;
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (int attempt = 0; attempt <= options_.perturbation_tries; ++attempt) {
+      Eigen::VectorXd m = mid;
+      if (attempt > 0) {
+        for (Eigen::Index i = 0; i < m.size(); ++i) m[i] += spread * 0.5 * noise(rng_);
+        clamp_limits(m);
+      }
+      if (!valid(m)) continue;
+      std::vector<Eigen::VectorXd> trial;
+      if (connect(qa, m, depth - 1, trial) && connect(m, qb, depth - 1, trial)) {
+        out.insert(out.end(), trial.begin(), trial.end());
+        return true;
+      }
+      if (attempt == 0 && depth <= 1) break;
+    }
+    if (last_problem_.empty()) last_problem_ = check.problem;
+    return false;
+  }
+
+  /// The pull-back from `goal`: the retraction waypoints, goal first.
+  bool pull_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd>& out) {
+    const Chain& chain = scene_.robot;
+    const int n = chain.dof();
+    forward_kinematics(chain, ws_, goal);
+    Polyline reference;
+    for (int i = 1; i <= n + 1; ++i) {
+      const Vec3& p = ws_.points[static_cast<std::size_t>(i)];
+      reference.arc.push_back(reference.points.empty() ? 0.0 : reference.arc.back() + (p - reference.points.back()).norm());
+      reference.points.push_back(p);
+    }
+    crossings_.clear();
+    for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
+      const Wall* wall = std::get_if<Wall>(&scene_.obstacles[o].shape);
+      if (!wall) continue;
+      for (std::size_t k = 0; k + 1 < reference.points.size(); ++k) {
+        const double sa = wall->normal.dot(reference.points[k] - wall->center);
+        const double sb = wall->normal.dot(reference.points[k + 1] - wall->center);
+        if (sa * sb > 0.0 || sa == sb) continue;
+        const double f = sa / (sa - sb);
+        const Vec3 x = reference.points[k] + f * (reference.points[k + 1] - reference.points[k]);
+        if (!inside_extent(*wall, x)) continue;
+        crossings_.push_back({o, reference.arc[k] + f * (reference.arc[k + 1] - reference.arc[k])});
+        break;
+      }
+    }
+    std::sort(crossings_.begin(), crossings_.end(), [](const auto& a, const auto& b) { return a.arc < b.arc; });
+    const double tip_arc = reference.arc.back();
+    double first_arc = tip_arc, first_half = 0.0;
+    if (!crossings_.empty()) {
+      first_arc = crossings_.front().arc;
+      first_half = std::get<Wall>(scene_.obstacles[crossings_.front().obstacle].shape).thickness / 2;
+    }
+    // The tip ends a little before the first wall's near face.
+    const double total = std::max(0.0, tip_arc - (first_arc - first_half - chain.radius - 0.02));
+    const double lock = first_arc - options_.lock_distance;
+
+    std::vector<BodyPoint> body;
+    double arc = 0.0;
+    for (int link = 1; link <= n; ++link) {
+      const double length = chain.lengths[static_cast<std::size_t>(link)];
+      if (link > 1) body.push_back({link, 0.0, arc});
+      body.push_back({link, 0.5 * length, arc + 0.5 * length});
+      arc += length;
+    }
+    body.push_back({n, chain.lengths[static_cast<std::size_t>(n)], arc});
+
+    const Eigen::VectorXd start = *scene_.start;
+    out.push_back(goal);
+    Eigen::VectorXd q = goal;
+    double d = 0.0, h = options_.step;
+    while (d < total - 1e-12) {
+      report("pulling back, " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
+      const double try_h = std::min(h, total - d);
+      Eigen::VectorXd next = q;
+      track(reference, body, lock, start, d + try_h, next);
+      const MotionCheck check = check_motion(scene_, ws_, q, next, options_.motion);
+      if (check.valid) {
+        out.push_back(next);
+        q = next;
+        d += try_h;
+        h = std::min(options_.step, 1.5 * h);
+        continue;
+      }
+      h *= 0.5;
+      if (h < options_.min_step) {
+        stuck_ = describe_stuck(reference, d, q, check.problem);
+        return false;
+      }
+    }
+    return true;
+  }
+
+  std::string stuck() const { return stuck_; }
+  std::string last_problem() const { return last_problem_; }
+
+  bool valid(const Eigen::VectorXd& q) {
+    return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false}).valid;
+  }
+
+ private:
+  void report(const std::string& what) {
+    if (!options_.progress) return;
+    const auto now = Clock::now();
+    if (now - last_report_ < std::chrono::seconds(1)) return;
+    last_report_ = now;
+    options_.progress(what);
+  }
+
+  void clamp_limits(Eigen::VectorXd& q) const {
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      const JointLimit& l = scene_.robot.limits[static_cast<std::size_t>(i)];
+      q[i] = std::clamp(q[i], l.lower, l.upper);
+    }
+  }
+
+  /// Damped Gauss-Newton on the body-following least squares at retraction d, from q.
+  void track(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
+             double d, Eigen::VectorXd& q) {
+    const Chain& chain = scene_.robot;
+    const int n = chain.dof();
+    const double mu2 = options_.start_pull * options_.start_pull;
+    constexpr double kBlend = 0.1;     // metres over which a body point's weight fades
+    constexpr double kDamping = 1e-4;  // Levenberg damping, m^2 per rad^2
+    Eigen::MatrixXd H(n, n);
+    Eigen::VectorXd g(n);
+    for (int iteration = 0; iteration < 6; ++iteration) {
+      forward_kinematics(chain, ws_, q);
+      H.setIdentity();
+      H *= mu2 + kDamping;
+      g = mu2 * (q - start);
+      for (const BodyPoint& b : body) {
+        const double target_arc = b.arc - d;
+        const double w = smoothstep((target_arc - lock) / kBlend);
+        if (w <= 0.0) continue;
+        const std::size_t li = static_cast<std::size_t>(b.link);
+        const Vec3 p = ws_.points[li] + b.offset * ws_.rotations[li].col(2);
+        const Vec3 r = p - reference.at(target_arc);
+        Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
+        for (int j = 0; j < b.link; ++j) {
+          J.col(j) = ws_.joint_axes[static_cast<std::size_t>(j)].cross(p - ws_.points[static_cast<std::size_t>(j) + 1]);
+        }
+        H.noalias() += w * J.transpose() * J;
+        g.noalias() += w * J.transpose() * r;
+      }
+      Eigen::VectorXd dq = -H.ldlt().solve(g);
+      const double largest = dq.cwiseAbs().maxCoeff();
+      if (largest > 0.2) dq *= 0.2 / largest;
+      q += dq;
+      clamp_limits(q);
+      if (largest < 1e-8) break;
+    }
+  }
+
+  std::string describe_stuck(const Polyline& reference, double d, const Eigen::VectorXd& q,
+                             const std::string& problem) const {
+    const double tip = reference.arc.back() - d;
+    std::ostringstream out;
+    out.precision(3);
+    out << "pull-back stuck after " << d << " m of retraction with the tool tip ";
+    const WallCrossing* beyond = nullptr;
+    for (const WallCrossing& c : crossings_) {
+      if (c.arc < tip) beyond = &c;
+    }
+    if (beyond) {
+      out << "beyond " << scene_.obstacles[beyond->obstacle].name;
+    } else {
+      out << "before every wall";
+    }
+    out << ": " << problem;
+    std::vector<int> at_limit;
+    for (Eigen::Index i = 0; i < q.size(); ++i) {
+      const JointLimit& l = scene_.robot.limits[static_cast<std::size_t>(i)];
+      if (q[i] <= l.lower + 1e-6 || q[i] >= l.upper - 1e-6) at_limit.push_back(static_cast<int>(i) + 1);
+    }
+    for (std::size_t k = 0; k < at_limit.size(); ++k) out << (k == 0 ? "; at its limit: J" : ", J") << at_limit[k];
+    return out.str();
+  }
+
+  const Scene& scene_;
+  const PathOptions& options_;
+  KinematicsWorkspace ws_;
+  std::mt19937_64 rng_;
+  Clock::time_point started_, last_report_;
+  std::vector<WallCrossing> crossings_;
+  std::string stuck_, last_problem_;
+};
+
+void measure(const Scene& scene, PathResult& result, const MotionOptions& motion) {
+  KinematicsWorkspace ws(scene.robot);
+  result.min_clearance = std::numeric_limits<double>::infinity();
+  result.joint_length = result.tool_length = 0.0;
+  result.motion_samples = 0;
+  constexpr int kToolSamples = 8;
+  for (std::size_t k = 0; k + 1 < result.waypoints.size(); ++k) {
+    const Eigen::VectorXd& a = result.waypoints[k];
+    const Eigen::VectorXd& b = result.waypoints[k + 1];
+    const MotionCheck check = check_motion(scene, ws, a, b, motion);
+    result.min_clearance = std::min(result.min_clearance, check.min_clearance);
+    result.motion_samples += check.samples;
+    result.joint_length += (b - a).norm();
+    Vec3 previous = tool_pose(scene.robot, a).translation();
+    for (int s = 1; s <= kToolSamples; ++s) {
+      const Eigen::VectorXd q = a + (static_cast<double>(s) / kToolSamples) * (b - a);
+      forward_kinematics(scene.robot, ws, q);
+      result.tool_length += (ws.tool.translation() - previous).norm();
+      previous = ws.tool.translation();
+    }
+  }
+}
+
+}  // namespace
+
+const char* to_string(PathMethod method) {
+  return method == PathMethod::pull_back ? "pull-back" : "waypoints";
+}
+
+std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::VectorXd>& waypoints) {
+  std::vector<PathEvent> events;
+  const Chain& chain = scene.robot;
+  const int n = chain.dof();
+  KinematicsWorkspace before(chain), after(chain);
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    forward_kinematics(chain, before, waypoints[k - 1]);
+    forward_kinematics(chain, after, waypoints[k]);
+    for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+      const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
+      if (!wall) continue;
+      for (int i = 2; i <= n + 1; ++i) {
+        const Vec3& a = before.points[static_cast<std::size_t>(i)];
+        const Vec3& b = after.points[static_cast<std::size_t>(i)];
+        const double sa = wall->normal.dot(a - wall->center), sb = wall->normal.dot(b - wall->center);
+        if ((sa < 0.0) == (sb < 0.0)) continue;
+        const Vec3 x = a + (sa / (sa - sb)) * (b - a);
+        if (!inside_extent(*wall, x)) continue;
+        const std::string who = i == n + 1 ? std::string("tool") : "J" + std::to_string(i);
+        events.push_back({k, who + " passed through " + scene.obstacles[o].name});
+      }
+    }
+  }
+  return events;
+}
+
+PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options) {
+  const auto started = Clock::now();
+  if (!scene.start) throw std::invalid_argument("the scene has no start configuration");
+  if (goal_q.size() != scene.robot.dof()) {
+    throw std::invalid_argument("goal configuration has " + std::to_string(goal_q.size()) + " angles, the robot " +
+                                std::to_string(scene.robot.dof()) + " joints");
+  }
+  PathResult result;
+  result.method = to_string(options.method);
+  Planner planner(scene, options);
+  if (!planner.valid(*scene.start)) throw std::invalid_argument("the start configuration is not valid");
+  const Eigen::VectorXd& start = *scene.start;
+  std::vector<Eigen::VectorXd> forward;
+  bool found = false;
+  if (options.method == PathMethod::pull_back) {
+    std::vector<Eigen::VectorXd> retraction;
+    if (planner.pull_back(goal_q, retraction)) {
+      std::vector<Eigen::VectorXd> link;
+      if (planner.connect(retraction.back(), start, options.max_depth, link)) {
+        // link runs from the retracted configuration to the start: reverse everything.
+        forward.push_back(start);
+        for (auto it = link.rbegin() + 1; it != link.rend(); ++it) forward.push_back(*it);
+        for (auto it = retraction.rbegin(); it != retraction.rend(); ++it) forward.push_back(*it);
+        found = true;
+      } else {
+        result.failure = "pull-back reached the first wall but found no connection to the start: " +
+                         planner.last_problem();
+      }
+    } else {
+      result.failure = planner.stuck();
+    }
+  } else {
+    forward.push_back(start);
+    found = planner.connect(start, goal_q, options.max_depth, forward);
+    if (!found) {
+      result.failure = "no middle configurations connect the start to the goal within " +
+                       std::to_string(options.max_depth) + " subdivisions: " + planner.last_problem();
+    }
+  }
+  if (found) {
+    forward.front() = start;
+    forward.back() = goal_q;
+    result.status = PathStatus::found;
+    result.waypoints = std::move(forward);
+    result.t = time_parameterise(result.waypoints, options.timing);
+    result.events = path_events(scene, result.waypoints);
+    measure(scene, result, options.motion);
+  }
+  result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  return result;
+}
+
+PathResult plan_path(const Scene& scene, const PathOptions& options) {
+  const auto started = Clock::now();
+  if (!scene.start) throw std::invalid_argument("the scene has no start configuration");
+  if (!scene.goal) throw std::invalid_argument("the scene has no goal");
+  const IkResult ik = solve_ik(scene);
+  if (ik.solutions.empty()) {
+    PathResult result;
+    result.method = to_string(options.method);
+    result.status = PathStatus::no_goal;
+    result.failure = "no goal solution: " + ik.failure;
+    result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+    return result;
+  }
+  PathResult result = plan_path(scene, ik.solutions.front().q, options);
+  result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  return result;
+}
+
+}  // namespace rrsim
