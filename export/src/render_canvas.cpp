@@ -16,8 +16,6 @@ namespace {
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-cv::Point pt(const Eigen::Vector2d& p) { return {static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))}; }
-
 // Sub-pixel drawing: OpenCV's `shift` gives anti-aliased shapes 1/16 px precision.
 constexpr int kShift = 4;
 cv::Point fine(const Eigen::Vector2d& p) {
@@ -204,6 +202,8 @@ std::string millimetres(double metres) {
 }
 
 }  // namespace
+
+cv::Point pt(const Eigen::Vector2d& p) { return {static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))}; }
 
 cv::Scalar bgr(Rgb c) { return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)}; }
 

@@ -19,6 +19,9 @@ namespace rrsim::render_detail {
 /// OpenCV's BGR order of a colour.
 cv::Scalar bgr(Rgb c);
 
+/// The pixel nearest to an image point.
+cv::Point pt(const Eigen::Vector2d& p);
+
 /// The canvas as an rrsim image.
 Image to_image(const cv::Mat& canvas);
 

@@ -17,7 +17,7 @@ using render_detail::draw_text;
 using render_detail::text_box_at;
 using render_detail::text_size;
 
-cv::Point pt(const Eigen::Vector2d& p) { return {static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))}; }
+using render_detail::pt;
 
 // Residuals below this are drawn at it: an exact zero has no logarithm.
 constexpr double kFloor = 1e-16;

@@ -102,29 +102,24 @@ bool solve_block(const Chain& chain, const ConstraintEquations& equations, const
     apply(q, second_joint, list[k].second);
     return true;
   };
-  switch (block.kind) {
-    case BlockKind::orientation: {
-      const auto list = analytic::wrist_orientation(ws, J[0], equations.goal_rotation);
-      if (count) {
-        *count = list.size();
-        return !list.empty();
-      }
-      const int k = choose(list, forced, [](const auto& s) { return array_size(s.delta); });
-      if (k < 0) return false;
-      for (int a = 0; a < 3; ++a) apply(q, J[a], list[k].delta[a]);
-      return true;
+  // Three-joint syntheses (wrist, position): each branch carries the three increments in `delta`.
+  auto finish_triples = [&](const auto& list) {
+    if (count) {
+      *count = list.size();
+      return !list.empty();
     }
+    const int k = choose(list, forced, [](const auto& s) { return array_size(s.delta); });
+    if (k < 0) return false;
+    for (int a = 0; a < 3; ++a) apply(q, J[a], list[k].delta[a]);
+    return true;
+  };
+  switch (block.kind) {
+    case BlockKind::orientation:
+      return finish_triples(analytic::wrist_orientation(ws, J[0], equations.goal_rotation));
     case BlockKind::position: {
       const Vec3 point = plan.positioned_point == chain.dof() + 1 ? ws.tool.translation() : ws.points[plan.positioned_point];
-      const auto list = analytic::position_three_joints(ws, {J[0], J[1], J[2]}, point, positioned_target(plan, equations));
-      if (count) {
-        *count = list.size();
-        return !list.empty();
-      }
-      const int k = choose(list, forced, [](const auto& s) { return array_size(s.delta); });
-      if (k < 0) return false;
-      for (int a = 0; a < 3; ++a) apply(q, J[a], list[k].delta[a]);
-      return true;
+      return finish_triples(
+          analytic::position_three_joints(ws, {J[0], J[1], J[2]}, point, positioned_target(plan, equations)));
     }
     case BlockKind::contact: {
       const ContactEquations& c = equations.contacts[block.contact];
