@@ -151,7 +151,8 @@ std::string check_report_text(const CheckResult& result) {
     out << "passage: L" << p.link << " through " << scene.obstacles[p.obstacle].name << "\n";
   }
   if (result.start) {
-    out << "start: " << (result.start->valid ? "collision-free" : "NOT collision-free") << "\n";
+    out << "start: " << (result.start->valid ? "collision-free" : "NOT collision-free")
+        << (scene.meshes.empty() ? "" : " (against the primitives only: meshes are not checked yet)") << "\n";
     if (!result.start->valid) {
       for (const std::string& problem : result.start->problems) out << "    - " << problem << "\n";
     }
