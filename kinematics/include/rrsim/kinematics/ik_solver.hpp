@@ -2,9 +2,15 @@
 /// @file
 /// Inverse kinematics under obstacle restraint, from a scene: the analytic initial value
 /// (backbone.hpp), the joint assignment (sweep_plan.hpp), the iteration (semi-analytic
-/// sweeps, Newton, or both), and the one validity test for every candidate. With `all`,
-/// every combination of the blocks' first branches is converged, the valid ones kept,
-/// duplicates removed (1e-3 rad in every joint) and sorted by clearance, largest first.
+/// sweeps, Newton, or both), and the one validity test for every candidate.
+///
+/// A candidate that converges but touches an obstacle or itself is converged again with that
+/// contact as a one-sided equation (up to four rounds). When no candidate is valid, the next
+/// initial value is tried: the start itself, then the backbone bulged the other ways; then all
+/// of them again with thick passages relaxed to the thin model (the link's line through the
+/// opening's centre, for openings with play). With `all`, every combination of the blocks'
+/// first branches is converged, the valid ones kept, duplicates removed (1e-3 rad in every
+/// joint) and sorted by clearance, largest first.
 
 #include "rrsim/kinematics/semi_analytic_solver.hpp"
 #include "rrsim/kinematics/validity.hpp"
