@@ -51,7 +51,7 @@ std::string solutions_summary(const Scene& scene, const IkResult& result) {
   out << "scene " << scene.name << ": " << result.solutions.size() << " solution"
       << (result.solutions.size() == 1 ? "" : "s") << " (" << result.method << ", " << result.candidates
       << " candidate" << (result.candidates == 1 ? "" : "s") << ", " << result.solve_us << " us)\n";
-  out << "  joints: " << result.plan << "\n";
+  if (!result.plan.empty()) out << "  joints: " << result.plan << "\n";
   if (!result.passages.empty()) out << "  passages " << result.passages << "\n";
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
     const IkSolution& s = result.solutions[k];

@@ -90,6 +90,41 @@ Candidate converge(const Scene& scene, const ConstraintEquations& equations, con
   return c;
 }
 
+/// The constraint with the largest residual at q, in words: "the goal position", "the passage of L6
+/// through wall1", "the contact of L3 with wall1".
+std::string worst_constraint(const Scene& scene, const ConstraintEquations& equations, KinematicsWorkspace& ws,
+                             const Eigen::VectorXd& q) {
+  forward_kinematics(scene.robot, ws, q);
+  Eigen::VectorXd r(equations.rows());
+  evaluate_residual(equations, ws, r);
+  std::string worst = "the equations";
+  double largest = -1.0;
+  auto consider = [&](int row, int rows, const std::string& what) {
+    const double size = r.segment(row, rows).norm();
+    if (size > largest) {
+      largest = size;
+      worst = what;
+    }
+  };
+  int row = 0;
+  if (equations.position) consider(row, 3, "the goal position"), row += 3;
+  if (equations.orientation) consider(row, 3, "the goal orientation"), row += 3;
+  for (const PassageEquations& p : equations.passages) {
+    consider(row, p.rows(), "the passage of L" + std::to_string(p.link) + " through " + scene.obstacles[p.obstacle].name);
+    row += p.rows();
+  }
+  for (const ContactEquations& c : equations.contacts) {
+    consider(row++, 1, "the contact of L" + std::to_string(c.link) + " with " +
+                           (c.obstacle ? scene.obstacles[c.obstacle_index].name : "L" + std::to_string(c.other_link)));
+  }
+  return worst;
+}
+
+/// The method as solutions files name it.
+const char* method_name(IkMethod method) {
+  return method == IkMethod::semi ? "semi-analytic" : method == IkMethod::newton ? "newton" : "semi-analytic+newton";
+}
+
 std::string branch_text(const SweepPlan& plan, const std::vector<int>& branches) {
   std::ostringstream out;
   for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
@@ -132,9 +167,7 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   }
   KinematicsWorkspace ws(chain);
   const Eigen::VectorXd start = scene.start ? *scene.start : Eigen::VectorXd::Zero(chain.dof());
-  out.method = options.method == IkMethod::semi     ? "semi-analytic"
-               : options.method == IkMethod::newton ? "newton"
-                                                    : "semi-analytic+newton";
+  out.method = method_name(options.method);
   double best_residual = std::numeric_limits<double>::infinity();
   std::string best_problem;
   auto note_failure = [&](double residual, const std::string& why) {
@@ -211,8 +244,8 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
         if (c.result.status != SolveStatus::converged) {
           std::ostringstream why;
           why.precision(3);
-          why << "the equations did not converge (" << to_string(c.result.status) << "): best residual "
-              << c.result.position_residual << " m, " << c.result.orientation_residual << " rad";
+          why << worst_constraint(scene, eq, ws, c.result.q) << " could not be met (" << to_string(c.result.status)
+              << "): best residual " << c.result.position_residual << " m, " << c.result.orientation_residual << " rad";
           note_failure(residual, why.str());
           break;
         }
@@ -262,6 +295,19 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
 IkResult solve_ik(const Scene& scene, const IkOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   IkResult out;
+  if (scene.goal) {
+    const double distance = (scene.goal->position - scene.robot.base.translation()).norm();
+    if (distance > scene.robot.reach()) {
+      std::ostringstream why;
+      why.precision(4);
+      why << "the goal position is " << distance << " m from the base, beyond the robot's reach of "
+          << scene.robot.reach() << " m";
+      out.failure = why.str();
+      out.method = method_name(options.method);
+      out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
+      return out;
+    }
+  }
   const std::vector<Passage> chosen = choose_passages(scene);
   if (!scene.passages.empty() || chosen.empty()) {
     solve_with_passages(scene, options, out);

@@ -86,10 +86,22 @@ TEST(IkSolver, TouchedBallBecomesAContactLimit) {
 
 TEST(IkSolver, UnreachableGoalFailsWithAReason) {
   Scene scene = load_sample("paper14");
-  scene.goal->position = Eigen::Vector3d(5.0, 0.0, 0.5);  // beyond the 2.2 m reach
+  scene.goal->position = Eigen::Vector3d(5.0, 0.0, 0.5);  // beyond the 2.07 m reach
   const IkResult result = solve_ik(scene);
   EXPECT_TRUE(result.solutions.empty());
-  EXPECT_NE(result.failure.find("did not converge"), std::string::npos) << result.failure;
+  EXPECT_NE(result.failure.find("beyond the robot's reach"), std::string::npos) << result.failure;
+}
+
+TEST(IkSolver, UnreachableOrientationNamesTheConstraint) {
+  Scene scene = load_sample("paper14");
+  scene.obstacles.clear();
+  scene.passages.clear();
+  scene.goal->position = Eigen::Vector3d(0.0, 0.0, 2.0);  // within the 2.07 m reach, but not with the tool sideways
+  scene.goal->rotation = Eigen::Matrix3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));  // tool sideways
+  const IkResult result = solve_ik(scene);
+  EXPECT_TRUE(result.solutions.empty());
+  EXPECT_NE(result.failure.find("could not be met"), std::string::npos) << result.failure;
+  EXPECT_NE(result.failure.find("best residual"), std::string::npos) << result.failure;
 }
 
 TEST(IkSolver, PositionOnlyGoal) {
