@@ -5,6 +5,7 @@ add_executable(rrsim
   check_command.cpp
   export_command.cpp
   solve_command.cpp
+  plan_command.cpp
   render_command.cpp
   configuration_argument.cpp)
 target_link_libraries(rrsim PRIVATE rrsim::import rrsim::export CLI11::CLI11 rrsim_warnings)

@@ -4,6 +4,7 @@ rrsim_add_layer(export
     src/atomic_file.cpp
     src/check_report.cpp
     src/solutions_json.cpp
+    src/path_files.cpp
     src/urdf_export.cpp
     src/scene_writer.cpp
     src/render_image.cpp

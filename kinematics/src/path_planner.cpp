@@ -1,5 +1,6 @@
 #include "rrsim/kinematics/path_planner.hpp"
 
+#include "rrsim/kinematics/constraint_equations.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 
 #include <Eigen/Cholesky>
@@ -64,11 +65,27 @@ class Planner {
  public:
   Planner(const Scene& scene, const PathOptions& options)
       : scene_(scene), options_(options), ws_(scene.robot), rng_(options.seed), started_(Clock::now()),
-        last_report_(started_) {}
+        last_report_(started_), checks_left_(options.max_checks) {
+    // Every link against every obstacle and every non-adjacent link: one-sided rows, zero while clear.
+    const int n = scene.robot.dof();
+    for (int link = 1; link <= n; ++link) {
+      for (std::size_t o = 0; o < scene.obstacles.size(); ++o) add_contact(contacts_, scene, o, link, options.contact_gap);
+      for (int other = 0; other + 2 <= link; ++other) add_self_contact(contacts_, scene, other, link, options.contact_gap);
+    }
+    contact_residual_.resize(contacts_.rows());
+    contact_jacobian_.resize(contacts_.rows(), n);
+    jacobian_.resize(3, n);
+    pull_.resize(n);
+  }
 
   /// Connects qa to qb by straight segments, appending the waypoints after qa (qb last).
   bool connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int depth, std::vector<Eigen::VectorXd>& out) {
     report("connecting, " + std::to_string(out.size()) + " waypoints");
+    if (checks_left_ <= 0) {
+      if (last_problem_.empty()) last_problem_ = "gave up after " + std::to_string(options_.max_checks) + " segment checks";
+      return false;
+    }
+    --checks_left_;
     const MotionCheck check = check_motion(scene_, ws_, qa, qb, options_.motion);
     if (check.valid) {
       out.push_back(qb);
@@ -145,6 +162,10 @@ class Planner {
       arc += length;
     }
     body.push_back({n, chain.lengths[static_cast<std::size_t>(n)], arc});
+    joint_arc_.assign(static_cast<std::size_t>(n), 0.0);
+    for (int j = 1; j < n; ++j) {
+      joint_arc_[static_cast<std::size_t>(j)] = joint_arc_[static_cast<std::size_t>(j) - 1] + chain.lengths[static_cast<std::size_t>(j)];
+    }
 
     const Eigen::VectorXd start = *scene_.start;
     out.push_back(goal);
@@ -154,7 +175,7 @@ class Planner {
       report("pulling back, " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
       const double try_h = std::min(h, total - d);
       Eigen::VectorXd next = q;
-      track(reference, body, lock, start, d + try_h, next);
+      track(reference, body, lock, start, d + try_h, next, options_.start_pull, options_.previous_pull);
       const MotionCheck check = check_motion(scene_, ws_, q, next, options_.motion);
       if (check.valid) {
         out.push_back(next);
@@ -170,6 +191,37 @@ class Planner {
       }
     }
     return true;
+  }
+
+  /// From q towards `target` along the straight joint-space line, each point pushed off the
+  /// obstacles by the contact rows; appends the waypoints (target last) and returns whether it
+  /// arrived, or gives up to connect() for the rest.
+  bool relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, std::vector<Eigen::VectorXd>& out) {
+    const Polyline none{{Vec3::Zero()}, {0.0}};
+    const std::vector<BodyPoint> no_body;
+    Eigen::VectorXd q = from;
+    double alpha = 0.0, h = 0.1;
+    while (true) {
+      report("straightening towards the start, " + std::to_string(out.size()) + " waypoints");
+      if (check_motion(scene_, ws_, q, target, options_.motion).valid) {
+        out.push_back(target);
+        return true;
+      }
+      if (h < 1e-3 || alpha >= 1.0) break;
+      const double a = std::min(1.0, alpha + h);
+      const Eigen::VectorXd aim = from + a * (target - from);
+      Eigen::VectorXd next = q;
+      track(none, no_body, 0.0, aim, 0.0, next, 1.0, 0.0);
+      if (check_motion(scene_, ws_, q, next, options_.motion).valid) {
+        out.push_back(next);
+        q = next;
+        alpha = a;
+        h = std::min(0.1, 1.5 * h);
+      } else {
+        h *= 0.5;
+      }
+    }
+    return connect(q, target, options_.max_depth, out);
   }
 
   std::string stuck() const { return stuck_; }
@@ -195,41 +247,83 @@ class Planner {
     }
   }
 
-  /// Damped Gauss-Newton on the body-following least squares at retraction d, from q.
-  void track(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
-             double d, Eigen::VectorXd& q) {
+  /// The body-following cost at q (FK into ws_), and with `derivatives` its Gauss-Newton H and g.
+  double cost(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
+              const Eigen::VectorXd& previous, double d, const Eigen::VectorXd& q, bool derivatives,
+              Eigen::MatrixXd& H, Eigen::VectorXd& g, double start_pull, double previous_pull) {
     const Chain& chain = scene_.robot;
+    const double nu2 = previous_pull * previous_pull;
+    constexpr double kBlend = 0.1;  // metres over which a body point's weight fades
+    forward_kinematics(chain, ws_, q);
+    // A joint whose own point is no longer followed is free: it is pulled harder towards the start.
     const int n = chain.dof();
-    const double mu2 = options_.start_pull * options_.start_pull;
-    constexpr double kBlend = 0.1;     // metres over which a body point's weight fades
-    constexpr double kDamping = 1e-4;  // Levenberg damping, m^2 per rad^2
-    Eigen::MatrixXd H(n, n);
-    Eigen::VectorXd g(n);
-    for (int iteration = 0; iteration < 6; ++iteration) {
-      forward_kinematics(chain, ws_, q);
-      H.setIdentity();
-      H *= mu2 + kDamping;
-      g = mu2 * (q - start);
-      for (const BodyPoint& b : body) {
-        const double target_arc = b.arc - d;
-        const double w = smoothstep((target_arc - lock) / kBlend);
-        if (w <= 0.0) continue;
-        const std::size_t li = static_cast<std::size_t>(b.link);
-        const Vec3 p = ws_.points[li] + b.offset * ws_.rotations[li].col(2);
-        const Vec3 r = p - reference.at(target_arc);
-        Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, n);
-        for (int j = 0; j < b.link; ++j) {
-          J.col(j) = ws_.joint_axes[static_cast<std::size_t>(j)].cross(p - ws_.points[static_cast<std::size_t>(j) + 1]);
-        }
-        H.noalias() += w * J.transpose() * J;
-        g.noalias() += w * J.transpose() * r;
+    for (int j = 0; j < n; ++j) {
+      const std::size_t js = static_cast<std::size_t>(j);
+      const double followed = body.empty() ? 1.0 : smoothstep((joint_arc_[js] - d - lock) / kBlend);
+      pull_[j] = start_pull * start_pull + options_.free_pull * options_.free_pull * (1.0 - followed);
+    }
+    double f = (pull_.array() * (q - start).array().square()).sum() + nu2 * (q - previous).squaredNorm();
+    if (derivatives) {
+      H.setZero();
+      H.diagonal() = pull_.array() + nu2;
+      g = (pull_.array() * (q - start).array()).matrix() + nu2 * (q - previous);
+    }
+    for (const BodyPoint& b : body) {
+      const double target_arc = b.arc - d;
+      const double w = smoothstep((target_arc - lock) / kBlend);
+      if (w <= 0.0) continue;
+      const std::size_t li = static_cast<std::size_t>(b.link);
+      const Vec3 p = ws_.points[li] + b.offset * ws_.rotations[li].col(2);
+      const Vec3 r = p - reference.at(target_arc);
+      f += w * r.squaredNorm();
+      if (!derivatives) continue;
+      jacobian_.setZero();
+      for (int j = 0; j < b.link; ++j) {
+        jacobian_.col(j) = ws_.joint_axes[static_cast<std::size_t>(j)].cross(p - ws_.points[static_cast<std::size_t>(j) + 1]);
       }
-      Eigen::VectorXd dq = -H.ldlt().solve(g);
+      H.noalias() += w * jacobian_.transpose() * jacobian_;
+      g.noalias() += w * jacobian_.transpose() * r;
+    }
+    if (contacts_.rows() > 0) {
+      evaluate_residual(contacts_, ws_, contact_residual_);
+      const double wc = options_.contact_weight;
+      f += wc * contact_residual_.squaredNorm();
+      if (derivatives && contact_residual_.minCoeff() < 0.0) {
+        evaluate_jacobian(contacts_, chain, ws_, contact_jacobian_);
+        H.noalias() += wc * contact_jacobian_.transpose() * contact_jacobian_;
+        g.noalias() += wc * contact_jacobian_.transpose() * contact_residual_;
+      }
+    }
+    return f;
+  }
+
+  /// Levenberg-Marquardt on the body-following least squares at retraction d, from q.
+  void track(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
+             double d, Eigen::VectorXd& q, double start_pull, double previous_pull) {
+    const int n = scene_.robot.dof();
+    const Eigen::VectorXd previous = q;
+    Eigen::MatrixXd H(n, n), unused_H;
+    Eigen::VectorXd g(n), unused_g;
+    double lambda = 1e-4;  // m^2 per rad^2
+    double f = cost(reference, body, lock, start, previous, d, q, true, H, g, start_pull, previous_pull);
+    for (int iteration = 0; iteration < 40 && lambda < 1e4; ++iteration) {
+      Eigen::MatrixXd A = H;
+      A.diagonal().array() += lambda;
+      Eigen::VectorXd dq = -A.ldlt().solve(g);
       const double largest = dq.cwiseAbs().maxCoeff();
       if (largest > 0.2) dq *= 0.2 / largest;
-      q += dq;
-      clamp_limits(q);
-      if (largest < 1e-8) break;
+      Eigen::VectorXd trial = q + dq;
+      clamp_limits(trial);
+      const double f_trial =
+          cost(reference, body, lock, start, previous, d, trial, false, unused_H, unused_g, start_pull, previous_pull);
+      if (f_trial < f) {
+        q = trial;
+        lambda = std::max(1e-7, lambda / 3.0);
+        if (f - f_trial < 1e-14 || largest < 1e-9) break;
+        f = cost(reference, body, lock, start, previous, d, q, true, H, g, start_pull, previous_pull);
+      } else {
+        lambda *= 4.0;
+      }
     }
   }
 
@@ -263,7 +357,14 @@ class Planner {
   KinematicsWorkspace ws_;
   std::mt19937_64 rng_;
   Clock::time_point started_, last_report_;
+  int checks_left_ = 0;
   std::vector<WallCrossing> crossings_;
+  ConstraintEquations contacts_;
+  Eigen::VectorXd contact_residual_;
+  Eigen::MatrixXd contact_jacobian_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian_;
+  std::vector<double> joint_arc_;  ///< arc length from J1 of joint J(j+1), j = 0..n-1
+  Eigen::VectorXd pull_;           ///< per-joint weight of the pull towards the start
   std::string stuck_, last_problem_;
 };
 
@@ -314,8 +415,14 @@ std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::
         if ((sa < 0.0) == (sb < 0.0)) continue;
         const Vec3 x = a + (sa / (sa - sb)) * (b - a);
         if (!inside_extent(*wall, x)) continue;
-        const std::string who = i == n + 1 ? std::string("tool") : "J" + std::to_string(i);
-        events.push_back({k, who + " passed through " + scene.obstacles[o].name});
+        std::ostringstream text;
+        if (i == n + 1) {
+          text << "tool";
+        } else {
+          text << "J" << i;
+        }
+        text << " passed through " << scene.obstacles[o].name;
+        events.push_back({k, text.str()});
       }
     }
   }
@@ -340,7 +447,7 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     std::vector<Eigen::VectorXd> retraction;
     if (planner.pull_back(goal_q, retraction)) {
       std::vector<Eigen::VectorXd> link;
-      if (planner.connect(retraction.back(), start, options.max_depth, link)) {
+      if (planner.relax(retraction.back(), start, link)) {
         // link runs from the retracted configuration to the start: reverse everything.
         forward.push_back(start);
         for (auto it = link.rbegin() + 1; it != link.rend(); ++it) forward.push_back(*it);

@@ -46,3 +46,13 @@ add_test(NAME cli.solve_passes_rrcheck.paper14.semi
 add_test(NAME cli.exit_codes
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
                  --rrsim $<TARGET_FILE:rrsim> --samples ${PROJECT_SOURCE_DIR}/samples)
+
+# Every path `rrsim plan` writes passes the independent checker (rrcheck samples it densely:
+# tens of seconds per path in Python).
+foreach(stem paper12 paper14)
+  add_test(NAME cli.plan_passes_rrcheck.${stem}
+           COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
+                   --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                   --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml)
+  set_tests_properties(cli.plan_passes_rrcheck.${stem} PROPERTIES TIMEOUT 300)
+endforeach()

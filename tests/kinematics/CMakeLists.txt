@@ -19,6 +19,10 @@ rrsim_add_test(scene_generator_tests
   SOURCES
     scene_generator_test.cpp
   LIBS rrsim::import rrsim::export)
+rrsim_add_test(path_tests
+  SOURCES
+    path_test.cpp
+  LIBS rrsim::import rrsim::export)
 rrsim_add_test(generated_rrcheck_tests
   SOURCES
     generated_rrcheck_test.cpp

@@ -12,6 +12,8 @@
 ///   are pulled weakly towards the start configuration. Each step is damped Gauss-Newton
 ///   warm-started from the last waypoint:
 ///     min_q  sum_k w_k |p_k(q) - P(sigma_k - d)|^2 + mu^2 |q - q_start|^2.
+///   plus one-sided contact rows (constraint_equations.hpp) that keep every link `contact_gap`
+///   clear of every obstacle and of the other links, heavily weighted.
 ///   A step whose segment fails check_motion() is halved. When the tool tip is back on the
 ///   base's side of the first wall, the arm connects to the start (below). Returned reversed.
 /// - Waypoints (the paper's method 1): the same connection from start to goal directly.
@@ -44,7 +46,12 @@ struct PathOptions {
   double min_step = 2e-4;       ///< metres: below this a failing step means stuck
   double lock_distance = 0.15;  ///< metres before the first wall where the body stops being followed
   double start_pull = 0.01;     ///< mu, metres per radian: the free joints' pull towards the start
+  double free_pull = 0.0;      ///< metres per radian: extra pull towards the start of joints no longer followed
+  double previous_pull = 0.03; ///< metres per radian: every joint's pull towards the last waypoint
+  double contact_gap = 0.004;   ///< metres of clearance the one-sided contact rows keep while pulling back
+  double contact_weight = 1e4; ///< weight of those rows against the body-following ones
   int max_depth = 8;            ///< of the connection's subdivision
+  int max_checks = 400;         ///< segment checks the connection may spend
   int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
   std::uint64_t seed = 1;       ///< of those perturbations
   MotionOptions motion;

@@ -1,0 +1,109 @@
+#include "plan_command.hpp"
+
+#include "rrsim/export/atomic_file.hpp"
+#include "rrsim/export/path_files.hpp"
+#include "rrsim/export/render_path.hpp"
+#include "rrsim/import/input_error.hpp"
+#include "rrsim/import/scene_loader.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+namespace rrsim::cli {
+namespace {
+
+struct PlanOptions {
+  std::string scene;
+  std::string json;
+  std::string csv;
+  std::string render;
+  PathMethod method = PathMethod::pull_back;
+  double step = PathOptions{}.step;
+  double max_velocity = TimingLimits{}.max_velocity;
+  double max_acceleration = TimingLimits{}.max_acceleration;
+  std::uint64_t seed = 1;
+};
+
+void write_output(const std::string& file, const std::string& text) {
+  // A user naming out/paper14.json means the folder too.
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  std::error_code ignored;
+  if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
+  write_file_atomically(file, text);
+}
+
+void render_path(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir, 0, "--render", "cannot create the output folder: " + error.message());
+  }
+  PathPicture picture;
+  picture.t = path.t;
+  picture.q = path.waypoints;
+  for (const PathEvent& e : path.events) picture.events.push_back({e.index, e.text});
+  write_png(dir / "path_sheet.png", render_path_sheet(scene, picture, View::oblique).image);
+  std::cout << "wrote " << (dir / "path_sheet.png").string() << "\n";
+  const PathVideo video = write_path_video(scene, picture, View::oblique, dir);
+  std::cout << "wrote " << video.file.string() << " (" << video.codec << ", " << video.frames << " frames)\n";
+}
+
+int run_plan(const PlanOptions& options) {
+  const Scene scene = load_scene(options.scene);
+  if (!scene.start) throw InputError(scene.source, 0, "start", "plan needs a start configuration (start: {q: [...]})");
+  if (!scene.goal) throw InputError(scene.source, 0, "goal", "plan needs a goal");
+  if (!scene.meshes.empty()) {
+    throw InputError(scene.source, 0, "obstacles",
+                     "mesh obstacle '" + scene.meshes.front().name + "' is not supported yet");
+  }
+  PathOptions plan;
+  plan.method = options.method;
+  plan.step = options.step;
+  plan.seed = options.seed;
+  plan.timing = {options.max_velocity, options.max_acceleration};
+  plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
+  PathResult path;
+  try {
+    path = plan_path(scene, plan);
+  } catch (const std::invalid_argument& error) {
+    throw InputError(scene.source, 0, "start", error.what());
+  }
+  std::cout << path_summary(scene, path);
+  if (path.status != PathStatus::found) {
+    std::cerr << "rrsim: " << scene.source.string() << ": no path: " << path.failure << "\n";
+    return 1;
+  }
+  if (!options.json.empty()) write_output(options.json, path_json(scene, path));
+  if (!options.csv.empty()) write_output(options.csv, path_csv(path));
+  if (!options.render.empty()) render_path(scene, path, options.render);
+  return 0;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* plan = app.add_subcommand("plan", "Path from the scene's start to a goal solution, valid everywhere on the way");
+  plan->add_option("scene", options->scene, "rrsim-scene/1 file (with a start)")->required();
+  const std::map<std::string, PathMethod> methods{{"pull-back", PathMethod::pull_back},
+                                                  {"waypoints", PathMethod::waypoints}};
+  plan->add_option("--method", options->method,
+                   "pull-back (default: the arm retreats along its own body from the goal) or waypoints "
+                   "(middle configurations, subdivided where a segment is not valid)")
+      ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
+  plan->add_option("--json", options->json, "write rrsim-path/1 to this file");
+  plan->add_option("--csv", options->csv, "write t,q1..qn (seconds, radians) to this file");
+  plan->add_option("--render", options->render, "write path_sheet.png and a video into this folder");
+  plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--max-velocity", options->max_velocity, "rad/s per joint for the time stamps (default 1)")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--max-acceleration", options->max_acceleration,
+                   "rad/s^2 per joint for the time stamps (default 2; trapezoidal profile, stopping at each waypoint)")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
+  plan->callback([options, &exit_code] { exit_code = run_plan(*options); });
+}
+
+}  // namespace rrsim::cli

@@ -1,0 +1,70 @@
+#include "rrsim/export/path_files.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace rrsim {
+
+std::string path_json(const Scene& scene, const PathResult& path) {
+  nlohmann::json waypoints = nlohmann::json::array();
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    nlohmann::json q = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < path.waypoints[k].size(); ++i) q.push_back(path.waypoints[k][i]);
+    waypoints.push_back({{"t", k < path.t.size() ? path.t[k] : 0.0}, {"q", q}});
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (const PathEvent& e : path.events) events.push_back({{"index", e.index}, {"text", e.text}});
+  nlohmann::json doc = {
+      {"format", "rrsim-path/1"},
+      {"scene", scene.name},
+      {"method", path.method},
+      {"waypoints", waypoints},
+      {"events", events},
+      {"min_clearance", std::isfinite(path.min_clearance) ? nlohmann::json(path.min_clearance) : nlohmann::json(nullptr)},
+      {"stats",
+       {{"plan_us", path.plan_us},
+        {"joint_length", path.joint_length},
+        {"tool_length", path.tool_length},
+        {"duration", path.t.empty() ? 0.0 : path.t.back()},
+        {"motion_samples", path.motion_samples}}}};
+  return doc.dump(2) + "\n";
+}
+
+std::string path_csv(const PathResult& path) {
+  std::ostringstream out;
+  out << std::setprecision(17);
+  const Eigen::Index n = path.waypoints.empty() ? 0 : path.waypoints.front().size();
+  out << "t";
+  for (Eigen::Index i = 0; i < n; ++i) out << ",q" << i + 1;
+  out << "\n";
+  for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
+    out << (k < path.t.size() ? path.t[k] : 0.0);
+    for (Eigen::Index i = 0; i < n; ++i) out << "," << path.waypoints[k][i];
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string path_summary(const Scene& scene, const PathResult& path) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "scene " << scene.name << ": ";
+  if (path.status != PathStatus::found) {
+    out << "no path (" << path.method << ", " << path.plan_us / 1000.0 << " ms)\n";
+    return out.str();
+  }
+  out << "path of " << path.waypoints.size() << " waypoints (" << path.method << ", " << path.plan_us / 1000.0
+      << " ms)\n";
+  out << "  joint-space length " << path.joint_length << " rad, tool path " << path.tool_length << " m\n";
+  out << "  min clearance " << path.min_clearance << " m over " << path.motion_samples
+      << " configurations (no robot point moves more than 1 mm between two)\n";
+  out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
+      << " s (trapezoidal per segment, stopping at each waypoint)\n";
+  for (const PathEvent& e : path.events) out << "  @" << e.index << ": " << e.text << "\n";
+  return out.str();
+}
+
+}  // namespace rrsim

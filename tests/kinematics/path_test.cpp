@@ -1,0 +1,166 @@
+// Path generation on the reference scenes: the path starts exactly at the start, ends at a
+// valid goal configuration, every segment is proven valid, and every wall is passed through;
+// plus the pieces: the motion check, the time stamps and the path files.
+
+#include "rrsim/export/path_files.hpp"
+#include "rrsim/import/result_files.hpp"
+#include "rrsim/import/scene_loader.hpp"
+#include "rrsim/kinematics/path_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <variant>
+
+namespace rrsim {
+namespace {
+
+Scene load_sample(const char* name) {
+  return load_scene(std::string(RRSIM_SOURCE_DIR) + "/samples/" + name + ".yaml");
+}
+
+void expect_valid_path(const char* name, PathMethod method) {
+  SCOPED_TRACE(name);
+  const Scene scene = load_sample(name);
+  PathOptions options;
+  options.method = method;
+  const PathResult path = plan_path(scene, options);
+  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+  ASSERT_GE(path.waypoints.size(), 2u);
+  EXPECT_EQ(path.waypoints.front(), *scene.start);
+  KinematicsWorkspace ws(scene.robot);
+  const ValidityReport goal = check_configuration(scene, ws, path.waypoints.back());
+  EXPECT_TRUE(goal.valid) << (goal.problems.empty() ? "" : goal.problems.front());
+  double min_clearance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+    const MotionCheck check = check_motion(scene, ws, path.waypoints[k], path.waypoints[k + 1]);
+    EXPECT_TRUE(check.valid) << "segment " << k << " at t " << check.invalid_t << ": " << check.problem;
+    min_clearance = std::min(min_clearance, check.min_clearance);
+  }
+  EXPECT_NEAR(path.min_clearance, min_clearance, 1e-12);
+  EXPECT_GE(path.min_clearance, scene.solver.margin);
+  ASSERT_EQ(path.t.size(), path.waypoints.size());
+  EXPECT_EQ(path.t.front(), 0.0);
+  for (std::size_t k = 1; k < path.t.size(); ++k) EXPECT_GE(path.t[k], path.t[k - 1]);
+  if (method != PathMethod::pull_back) return;
+  for (const NamedObstacle& o : scene.obstacles) {
+    if (!std::holds_alternative<Wall>(o.shape)) continue;
+    const bool passed = std::any_of(path.events.begin(), path.events.end(), [&](const PathEvent& e) {
+      return e.text.ends_with("passed through " + o.name);
+    });
+    EXPECT_TRUE(passed) << "no event for " << o.name;
+  }
+  for (const PathEvent& e : path.events) EXPECT_LT(e.index, path.waypoints.size());
+}
+
+TEST(PathPlanner, PullBackOnPaper12) { expect_valid_path("paper12", PathMethod::pull_back); }
+TEST(PathPlanner, PullBackOnPaper14) { expect_valid_path("paper14", PathMethod::pull_back); }
+
+TEST(PathPlanner, NoStartIsBadInput) {
+  Scene scene = load_sample("paper12");
+  scene.start.reset();
+  EXPECT_THROW(plan_path(scene), std::invalid_argument);
+}
+
+TEST(PathPlanner, StraightMoveWhenNothingIsInTheWay) {
+  Scene scene = load_sample("paper12");
+  scene.obstacles.clear();
+  scene.passages.clear();
+  Eigen::VectorXd goal = *scene.start;
+  goal[1] = 0.3;
+  goal[3] = -0.2;
+  for (PathMethod method : {PathMethod::pull_back, PathMethod::waypoints}) {
+    PathOptions options;
+    options.method = method;
+    const PathResult path = plan_path(scene, goal, options);
+    ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+    EXPECT_EQ(path.waypoints.front(), *scene.start);
+    EXPECT_EQ(path.waypoints.back(), goal);
+  }
+}
+
+TEST(MotionCheck, LeversAreTheDistalLengthsPlusTheRadius) {
+  const Scene scene = load_sample("paper12");
+  const std::vector<double> levers = motion_levers(scene.robot);
+  ASSERT_EQ(static_cast<int>(levers.size()), scene.robot.dof());
+  EXPECT_NEAR(levers.back(), scene.robot.lengths.back() + scene.robot.radius, 1e-15);
+  EXPECT_NEAR(levers.front(), scene.robot.reach() - scene.robot.lengths.front() + scene.robot.radius, 1e-12);
+}
+
+TEST(MotionCheck, SamplesSoThatNoPointMovesMoreThanTheBound) {
+  const Scene scene = load_sample("paper12");
+  KinematicsWorkspace ws(scene.robot);
+  const Eigen::VectorXd qa = *scene.start;
+  Eigen::VectorXd qb = qa;
+  qb[0] = 0.1;
+  const MotionCheck check = check_motion(scene, ws, qa, qb, {.max_move = 1e-3});
+  ASSERT_TRUE(check.valid) << check.problem;
+  const double bound = motion_bound(motion_levers(scene.robot), qa, qb);
+  EXPECT_EQ(check.samples, static_cast<int>(std::ceil(bound / 1e-3)) + 1);
+}
+
+TEST(MotionCheck, FindsTheWallOnTheWay) {
+  const Scene scene = load_sample("paper12");
+  KinematicsWorkspace ws(scene.robot);
+  const Eigen::VectorXd qa = *scene.start;
+  Eigen::VectorXd qb = qa;
+  qb[2] = M_PI / 2;  // the whole arm swings down through wall1
+  ASSERT_TRUE(check_configuration(scene, ws, qa, {.require_goal = false, .require_passages = false}).valid);
+  const MotionCheck check = check_motion(scene, ws, qa, qb);
+  EXPECT_FALSE(check.valid);
+  EXPECT_GT(check.invalid_t, 0.0);
+  EXPECT_FALSE(check.problem.empty());
+}
+
+TEST(PathTiming, TrapezoidAndTriangleMeetAtTheCornerDistance) {
+  const TimingLimits limits{.max_velocity = 1.0, .max_acceleration = 2.0};
+  const double corner = limits.max_velocity * limits.max_velocity / limits.max_acceleration;
+  EXPECT_NEAR(trapezoid_duration(corner * (1 - 1e-12), limits), trapezoid_duration(corner, limits), 1e-9);
+  EXPECT_NEAR(trapezoid_duration(3.0, limits), 3.0 + 0.5, 1e-12);
+  EXPECT_NEAR(trapezoid_duration(0.125, limits), 2.0 * std::sqrt(0.125 / 2.0), 1e-12);
+  EXPECT_EQ(trapezoid_duration(0.0, limits), 0.0);
+}
+
+TEST(PathTiming, TheLongestTravelSetsEachSegment) {
+  std::vector<Eigen::VectorXd> waypoints{Eigen::Vector2d(0, 0), Eigen::Vector2d(2, -1), Eigen::Vector2d(2, -1)};
+  const std::vector<double> t = time_parameterise(waypoints);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0], 0.0);
+  EXPECT_NEAR(t[1], 2.0 + 0.5, 1e-12);
+  EXPECT_NEAR(t[2], t[1], 1e-12);
+  EXPECT_THROW(time_parameterise(waypoints, {.max_velocity = 0.0}), std::invalid_argument);
+}
+
+TEST(PathFiles, JsonReadsBackAndCsvHasOneRowPerWaypoint) {
+  const Scene scene = load_sample("paper12");
+  PathResult path;
+  path.status = PathStatus::found;
+  path.method = "pull-back";
+  path.waypoints = {*scene.start, Eigen::VectorXd::Constant(scene.robot.dof(), 0.1)};
+  path.t = time_parameterise(path.waypoints);
+  path.events = {{1, "tool passed through wall1"}};
+  path.min_clearance = 0.01;
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "rrsim_path_test.json";
+  {
+    std::ofstream out(file);
+    out << path_json(scene, path);
+  }
+  const PathFile back = read_path_file(file, scene.robot.dof());
+  std::filesystem::remove(file);
+  EXPECT_EQ(back.method, "pull-back");
+  ASSERT_EQ(back.q.size(), 2u);
+  EXPECT_TRUE(back.q[1].isApprox(path.waypoints[1]));
+  EXPECT_NEAR(back.t[1], path.t[1], 1e-12);
+  ASSERT_EQ(back.events.size(), 1u);
+  EXPECT_EQ(back.events[0].text, "tool passed through wall1");
+  const std::string csv = path_csv(path);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,q1,q2,q3,q4,q5,q6,q7,q8,q9,q10,q11,q12");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+}
+
+}  // namespace
+}  // namespace rrsim
