@@ -2,6 +2,8 @@
 
 #include "rrsim/geometry/clearance.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -40,11 +42,30 @@ void check_obstacles(const Scene& scene, const KinematicsWorkspace& ws, Validity
   const double radius = scene.robot.radius;
   const int links = scene.robot.dof() + 1;
   report.min_clearance = kInf;
+  // Links in order of a proven lower bound of their distance (a wall's solid lies inside its
+  // slab, so a segment wholly on one side is at least its nearer end's height above the slab):
+  // once the bound exceeds the tightest distance found, no further link can be tighter.
+  std::array<std::pair<double, int>, 66> order;
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k) {
     ObstacleClearance tightest{k, kInf, 0, 0.0};
+    const auto* wall = std::get_if<Wall>(&scene.obstacles[k].shape);
     for (int link = 0; link < links; ++link) {
+      double bound = -kInf;
+      if (wall != nullptr) {
+        const double sa = wall->normal.dot(ws.points[link] - wall->center);
+        const double sb = wall->normal.dot(ws.points[link + 1] - wall->center);
+        if (sa * sb > 0.0) bound = std::min(std::abs(sa), std::abs(sb)) - 0.5 * wall->thickness;
+      }
+      order[link] = {bound, link};
+    }
+    std::sort(order.begin(), order.begin() + links);
+    for (int i = 0; i < links && order[i].first - radius < tightest.clearance; ++i) {
+      const int link = order[i].second;
       const SegmentDistance d = signed_distance(link_segment(ws, link), scene.obstacles[k].shape);
-      if (d.distance - radius < tightest.clearance) tightest = {k, d.distance - radius, link, d.t};
+      if (d.distance - radius < tightest.clearance ||
+          (d.distance - radius == tightest.clearance && link < tightest.link)) {
+        tightest = {k, d.distance - radius, link, d.t};
+      }
     }
     report.obstacles.push_back(tightest);
     if (tightest.clearance < report.min_clearance) {
