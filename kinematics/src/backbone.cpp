@@ -216,9 +216,15 @@ double lay_along_backbone(const Chain& chain, const BackboneCurve& curve, int la
     const Eigen::Matrix3d R_turned = R * Eigen::AngleAxisd(q[i], axis_vector(chain.axes[i])).toRotationMatrix();
     const Vec3 direction = R_turned.col(2);
     const double length = chain.lengths[i + 1];
-    arc = project_forward(curve, joint, arc, 2.0 * length + 0.05);
-    worst = std::max(worst, (curve.at(arc) - joint).norm());
     const bool planned = i + 2 < static_cast<int>(curve.planned_arc.size());
+    // With planned arc positions the joint's own planned point measures the lag; without, the
+    // nearest curve point ahead (a search along the curve).
+    if (i + 1 < static_cast<int>(curve.planned_arc.size())) {
+      arc = curve.planned_arc[i + 1];
+    } else {
+      arc = project_forward(curve, joint, arc, 2.0 * length + 0.05);
+    }
+    worst = std::max(worst, (curve.at(arc) - joint).norm());
     const Vec3 target = planned ? curve.at(curve.planned_arc[i + 2]) : point_at_distance(curve, joint, arc, std::max(length, 1e-6));
     double delta = 0.0;
     if (std::abs(axis.dot(direction)) < 0.99) {
