@@ -152,6 +152,8 @@ class Planner {
     // The tip ends a little before the first wall's near face.
     const double total = std::max(0.0, tip_arc - (first_arc - first_half - chain.radius - 0.02));
     const double lock = first_arc - options_.lock_distance;
+    first_arc_ = first_arc;
+    trail_arc_ = crossings_.empty() ? tip_arc : crossings_.back().arc + options_.trail_distance;
 
     std::vector<BodyPoint> body;
     double arc = 0.0;
@@ -176,7 +178,18 @@ class Planner {
       const double try_h = std::min(h, total - d);
       Eigen::VectorXd next = q;
       track(reference, body, lock, start, d + try_h, next, options_.start_pull, options_.previous_pull);
-      const MotionCheck check = check_motion(scene_, ws_, q, next, options_.motion);
+      // A step counts only when the followed body is where it should be (else the arm is stuck).
+      const double lag = following_error(reference, body, d + try_h, next);
+      MotionCheck check;
+      if (lag > options_.max_lag) {
+        check.valid = false;
+        std::ostringstream why;
+        why.precision(3);
+        why << "the body lags " << lag << " m behind its own track";
+        check.problem = why.str();
+      } else {
+        check = check_motion(scene_, ws_, q, next, options_.motion);
+      }
       if (check.valid) {
         out.push_back(next);
         q = next;
@@ -247,6 +260,37 @@ class Planner {
     }
   }
 
+  /// Where the body that is no longer followed goes: from J1 along the base's axis for `rise`,
+  /// then straight to the polyline's point at `lock`, as long as that part of the body.
+  struct Parking {
+    bool valid = false;
+    Vec3 origin = Vec3::Zero(), up = Vec3::UnitZ(), down = Vec3::UnitZ();
+    double rise = 0.0;
+    Vec3 at(double s) const { return s <= rise ? Vec3(origin + s * up) : Vec3(origin + rise * up + (s - rise) * down); }
+  };
+
+  Parking parking(const Polyline& reference, double lock, double d) const {
+    Parking park;
+    const Vec3 j1 = reference.points.front();
+    const Vec3 base = scene_.robot.base.translation();
+    park.origin = j1;
+    park.up = (j1 - base).norm() > 1e-9 ? Vec3((j1 - base).normalized()) : Vec3(scene_.robot.base.linear().col(2));
+    const Vec3 a = reference.at(std::max(lock, 0.0)) - j1;
+    const double length = std::max(lock, 0.0) + d;
+    // h + |a - h up| is increasing in h, from |a| (at most the arc `lock`) upwards: bisect.
+    double lo = 0.0, hi = length;
+    for (int k = 0; k < 60; ++k) {
+      const double h = 0.5 * (lo + hi);
+      (h + (a - h * park.up).norm() < length ? lo : hi) = h;
+    }
+    park.rise = lo;
+    const Vec3 rest = a - lo * park.up;
+    if (rest.norm() < 1e-9) return park;
+    park.down = rest.normalized();
+    park.valid = true;
+    return park;
+  }
+
   /// The body-following cost at q (FK into ws_), and with `derivatives` its Gauss-Newton H and g.
   double cost(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
               const Eigen::VectorXd& previous, double d, const Eigen::VectorXd& q, bool derivatives,
@@ -268,13 +312,22 @@ class Planner {
       H.diagonal() = pull_.array() + nu2;
       g = (pull_.array() * (q - start).array()).matrix() + nu2 * (q - previous);
     }
+    const Parking park = body.empty() || options_.park_weight <= 0.0 ? Parking{} : parking(reference, lock, d);
+    const double park_ramp = smoothstep(d / options_.park_ramp);
     for (const BodyPoint& b : body) {
       const double target_arc = b.arc - d;
-      const double w = smoothstep((target_arc - lock) / kBlend);
+      // The part beyond the last wall (the wrist and tool) trails: followed only weakly, so that it
+      // can straighten to come back through the last opening.
+      const double trailing = b.arc > trail_arc_ ? options_.trail_weight : 1.0;
+      const double followed = trailing * smoothstep((target_arc - lock) / kBlend);
+      const double parked = park.valid ? options_.park_weight * park_ramp * (1.0 - followed) : 0.0;
+      const double w = followed + parked;
       if (w <= 0.0) continue;
       const std::size_t li = static_cast<std::size_t>(b.link);
       const Vec3 p = ws_.points[li] + b.offset * ws_.rotations[li].col(2);
-      const Vec3 r = p - reference.at(target_arc);
+      const Vec3 target = parked > 0.0 ? Vec3((followed * reference.at(target_arc) + parked * park.at(b.arc)) / w)
+                                       : reference.at(target_arc);
+      const Vec3 r = p - target;
       f += w * r.squaredNorm();
       if (!derivatives) continue;
       jacobian_.setZero();
@@ -295,6 +348,22 @@ class Planner {
       }
     }
     return f;
+  }
+
+  /// Largest distance at q of a fully followed body point from its place on the track, over the
+  /// points whose place is at or beyond the first wall (the proximal part may bulge).
+  double following_error(const Polyline& reference, const std::vector<BodyPoint>& body, double d,
+                         const Eigen::VectorXd& q) {
+    forward_kinematics(scene_.robot, ws_, q);
+    double worst = 0.0;
+    for (const BodyPoint& b : body) {
+      const double target_arc = b.arc - d;
+      if (b.arc > trail_arc_ || target_arc < first_arc_) continue;
+      const std::size_t li = static_cast<std::size_t>(b.link);
+      const Vec3 p = ws_.points[li] + b.offset * ws_.rotations[li].col(2);
+      worst = std::max(worst, (p - reference.at(target_arc)).norm());
+    }
+    return worst;
   }
 
   /// Levenberg-Marquardt on the body-following least squares at retraction d, from q.
@@ -363,6 +432,8 @@ class Planner {
   Eigen::VectorXd contact_residual_;
   Eigen::MatrixXd contact_jacobian_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian_;
+  double first_arc_ = 0.0;         ///< arc length of the first wall along the goal's body
+  double trail_arc_ = 0.0;         ///< arc length from which the body trails
   std::vector<double> joint_arc_;  ///< arc length from J1 of joint J(j+1), j = 0..n-1
   Eigen::VectorXd pull_;           ///< per-joint weight of the pull towards the start
   std::string stuck_, last_problem_;
