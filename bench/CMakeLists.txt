@@ -28,3 +28,23 @@ if(orocos_kdl_FOUND)
   target_link_libraries(rrsim_bench_ik PRIVATE rrsim_bench_peers)
   target_compile_definitions(rrsim_bench_ik PRIVATE RRSIM_HAVE_KDL=1)
 endif()
+
+# The path-planning benchmark of issue 4 (plain main, prints tables): rrsim's pull-back and
+# waypoints planners against OMPL's RRTConnect and PRM (ompl_peer.hpp) with rrsim's validity test.
+find_package(ompl QUIET)
+if(ompl_FOUND)
+  # OMPL_LIBRARIES also names the development files of Boost and ODE that libompl.so was built
+  # with; libompl.so brings their shared libraries itself, so only the files present are linked.
+  set(rrsim_ompl_libraries "")
+  foreach(library IN LISTS OMPL_LIBRARIES)
+    if(EXISTS "${library}")
+      list(APPEND rrsim_ompl_libraries "${library}")
+    endif()
+  endforeach()
+  add_executable(rrsim_bench_plan plan_bench.cpp ompl_peer.cpp bench_stats.cpp)
+  target_include_directories(rrsim_bench_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(rrsim_bench_plan PRIVATE rrsim::import ${rrsim_ompl_libraries} rrsim_warnings)
+  target_compile_definitions(rrsim_bench_plan PRIVATE RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "OMPL not found (libompl-dev): rrsim_bench_plan is left out")
+endif()

@@ -1,0 +1,370 @@
+// The path-planning benchmark of issue 4: rrsim's planners (pull-back, waypoints) against
+// OMPL's RRTConnect and PRM (ompl_peer.hpp) on paper12, paper14 and six. Prints the rrsim
+// table, the OMPL table, the speed-ups and the issue's targets with PASS / MISS.
+//
+//   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--quick]
+//
+// rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
+// (5; 3 with --quick), wall clock (std::chrono::steady_clock) around the whole call (IK of
+// the goal included), median taken. The first path of each is checked again outside the
+// clock: it starts at the scene's start and every segment passes check_motion() (no robot
+// point moves more than 1 mm between checks) -- "proven".
+// OMPL: from the same start to the goal configuration rrsim's IK found (solve_ik's first
+// solution, the one plan_path plans to), seeds 1..N (10; 3 with --quick), each with a time
+// limit (10 s; 2 s with --quick); a success is an exact solution whose every segment passes
+// check_motion(), a path that fails it is a false success and counts as a failure. A planner's
+// seeds stop early once 3 runs in a row time out (said in the output). Median time over the
+// successes only. An adapter check follows: RRTConnect from the start to two early waypoints
+// of rrsim's pull-back path (one straight valid segment away, and a tenth of the way along), so
+// that zeros in the OMPL table are OMPL's and not the adapter's.
+
+#include "bench_stats.hpp"
+#include "ompl_peer.hpp"
+
+#include "rrsim/import/scene_loader.hpp"
+#include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/path_planner.hpp"
+#include "rrsim/kinematics/path_validity.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using rrsim::bench::median;
+using Clock = std::chrono::steady_clock;
+
+// The issue's targets.
+constexpr double kPaper14PullBackMs = 20.0;
+constexpr double kSpeedupOverOmpl = 100.0;
+constexpr int kTimeoutsInARow = 3;
+
+struct Options {
+  double ompl_seconds = 10.0;
+  int seeds = 10;
+  int repeats = 5;
+  bool quick = false;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  bool seconds_given = false;
+  bool seeds_given = false;
+  bool repeats_given = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    auto positive_int = [&](const std::string& text) {
+      const long v = std::stol(text);
+      if (v <= 0) throw std::invalid_argument(arg + " must be positive, got " + text);
+      return static_cast<int>(v);
+    };
+    if (arg == "--ompl-seconds") {
+      const std::string text = value();
+      o.ompl_seconds = std::stod(text);
+      if (!(o.ompl_seconds > 0.0)) throw std::invalid_argument("--ompl-seconds must be positive, got " + text);
+      seconds_given = true;
+    } else if (arg == "--seeds") {
+      o.seeds = positive_int(value());
+      seeds_given = true;
+    } else if (arg == "--repeats") {
+      o.repeats = positive_int(value());
+      repeats_given = true;
+    } else if (arg == "--quick") {
+      o.quick = true;
+    } else {
+      throw std::invalid_argument("unknown option " + arg);
+    }
+  }
+  if (o.quick) {
+    if (!seconds_given) o.ompl_seconds = 2.0;
+    if (!seeds_given) o.seeds = 3;
+    if (!repeats_given) o.repeats = 3;
+  }
+  return o;
+}
+
+rrsim::Scene load_sample(const std::string& name) {
+  return rrsim::load_scene(std::filesystem::path(RRSIM_SOURCE_DIR) / "samples" / (name + ".yaml"));
+}
+
+const char* verdict(bool pass) { return pass ? "PASS" : "MISS"; }
+
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  if (!(in >> one >> five >> fifteen)) return "unknown";
+  return one + " " + five + " " + fifteen;
+}
+
+/// rrsim's planner on one scene: the first result, whether its path is proven, the median time.
+struct RrsimRow {
+  bool ran = false;       ///< plan_path returned (did not throw)
+  bool found = false;     ///< status found
+  bool proven = false;    ///< found, and the independent recheck passes
+  double median_ms = 0.0;
+  rrsim::PathResult result;
+  std::string note;
+  bool success() const { return found && proven; }
+};
+
+/// Starts at the scene's start and every segment passes check_motion (1 mm); empty when so.
+std::string recheck(const rrsim::Scene& scene, const std::vector<Eigen::VectorXd>& waypoints) {
+  if (waypoints.empty()) return "no waypoints";
+  if (!scene.start || (waypoints.front() - *scene.start).norm() > 1e-9) return "path does not begin at the start";
+  rrsim::KinematicsWorkspace ws(scene.robot);
+  for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
+    const rrsim::MotionCheck check = rrsim::check_motion(scene, ws, waypoints[k], waypoints[k + 1]);
+    if (!check.valid) return "segment " + std::to_string(k) + " fails check_motion: " + check.problem;
+  }
+  return {};
+}
+
+RrsimRow run_rrsim(const rrsim::Scene& scene, rrsim::PathMethod method, int repeats) {
+  RrsimRow row;
+  rrsim::PathOptions options;
+  options.method = method;
+  std::vector<double> ms;
+  for (int r = 0; r < repeats; ++r) {
+    rrsim::PathResult result;
+    const auto started = Clock::now();
+    try {
+      result = rrsim::plan_path(scene, options);
+    } catch (const std::exception& e) {
+      row.note = std::string("plan_path threw: ") + e.what();
+      return row;
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - started).count());
+    if (r == 0) row.result = std::move(result);
+  }
+  row.ran = true;
+  row.median_ms = median(ms);
+  row.found = row.result.status == rrsim::PathStatus::found;
+  if (!row.found) {
+    row.note = "not found: " + row.result.failure;
+    return row;
+  }
+  const std::string problem = recheck(scene, row.result.waypoints);
+  row.proven = problem.empty();
+  if (!row.proven) row.note = "reported found, but " + problem;
+  return row;
+}
+
+/// OMPL's planner over the seeds on one scene.
+struct OmplRow {
+  int runs = 0;
+  int success = 0;
+  int false_success = 0;
+  int timeouts = 0;
+  bool stopped_early = false;
+  std::vector<double> success_s;
+  double resolution = 0.0;
+  std::string note;
+};
+
+OmplRow run_ompl(const rrsim::Scene& scene, const Eigen::VectorXd& goal, rrsim::bench::OmplPlanner planner,
+                 const Options& opt) {
+  OmplRow row;
+  int in_a_row = 0;
+  for (int seed = 1; seed <= opt.seeds; ++seed) {
+    rrsim::bench::OmplOptions options;
+    options.planner = planner;
+    options.seconds = opt.ompl_seconds;
+    options.seed = static_cast<std::uint32_t>(seed);
+    rrsim::bench::OmplRun run;
+    try {
+      run = rrsim::bench::plan_with_ompl(scene, *scene.start, goal, options);
+    } catch (const std::exception& e) {
+      row.note = std::string("OMPL threw: ") + e.what();
+      break;
+    }
+    ++row.runs;
+    row.resolution = run.resolution;
+    if (run.success()) {
+      ++row.success;
+      row.success_s.push_back(run.seconds);
+      in_a_row = 0;
+    } else if (run.false_success()) {
+      ++row.false_success;
+      if (row.note.empty()) row.note = "false success (seed " + std::to_string(seed) + "): " + run.problem;
+      in_a_row = 0;
+    } else {
+      ++row.timeouts;
+      if (++in_a_row >= kTimeoutsInARow && seed < opt.seeds) {
+        row.stopped_early = true;
+        break;
+      }
+    }
+    std::fflush(stdout);
+  }
+  return row;
+}
+
+struct SceneNumbers {
+  std::string name;
+  RrsimRow pull_back;
+  RrsimRow waypoints;
+  bool have_goal = false;
+  OmplRow rrt_connect;
+  OmplRow prm;
+};
+
+void print_rrsim_row(const std::string& scene, const char* method, const RrsimRow& r) {
+  if (!r.ran) {
+    std::printf("%-8s %-10s %-7s %10s %5s %9s %9s %9s  %s\n", scene.c_str(), method, "no", "-", "-", "-", "-", "-",
+                r.note.c_str());
+    return;
+  }
+  std::printf("%-8s %-10s %-7s %10.2f %5zu %9.3f %9.3f %9.2f  %s\n", scene.c_str(), method,
+              r.success() ? "yes" : (r.found ? "FALSE" : "no"), r.median_ms, r.result.waypoints.size(),
+              r.result.joint_length, r.result.tool_length, r.result.min_clearance * 1e3, r.note.c_str());
+}
+
+void print_ompl_row(const std::string& scene, const char* planner, const OmplRow& r, int seeds) {
+  char median_text[32] = "-";
+  if (!r.success_s.empty()) std::snprintf(median_text, sizeof median_text, "%.3f", median(r.success_s));
+  std::string notes = r.note;
+  if (r.stopped_early) {
+    if (!notes.empty()) notes += "; ";
+    notes += "stopped after " + std::to_string(kTimeoutsInARow) + " time-outs in a row (" + std::to_string(r.runs) +
+             " of " + std::to_string(seeds) + " seeds run)";
+  }
+  std::printf("%-8s %-10s %4d/%-3d %8s %6d %6d %10.3g  %s\n", scene.c_str(), planner, r.success, seeds, median_text,
+              r.false_success, r.timeouts, r.resolution, notes.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  try {
+    opt = parse_options(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rrsim_bench_plan: %s\nusage: rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] "
+                         "[--quick]\n",
+                 e.what());
+    return 2;
+  }
+  std::printf("rrsim path-planning benchmark (issue 4)%s: rrsim %d runs per planner (median), OMPL seeds 1..%d, "
+              "%.3g s per run\nload average at start: %s\n",
+              opt.quick ? " --quick" : "", opt.repeats, opt.seeds, opt.ompl_seconds, load_average().c_str());
+
+  std::vector<SceneNumbers> scenes;
+  std::printf("\n== 1. rrsim plan_path (time: wall clock of the whole call, IK included, median; proven = every "
+              "segment\n      passes check_motion at 1 mm; length: joint space rad, tool tip m; clearance mm) ==\n");
+  std::printf("%-8s %-10s %-7s %10s %5s %9s %9s %9s  %s\n", "scene", "method", "proven", "median ms", "wpts",
+              "joint rad", "tool m", "clear mm", "notes");
+  std::vector<rrsim::Scene> loaded;
+  for (const std::string name : {"paper12", "paper14", "six"}) {
+    loaded.push_back(load_sample(name));
+    const rrsim::Scene& scene = loaded.back();
+    SceneNumbers numbers;
+    numbers.name = name;
+    numbers.pull_back = run_rrsim(scene, rrsim::PathMethod::pull_back, opt.repeats);
+    print_rrsim_row(name, "pull-back", numbers.pull_back);
+    numbers.waypoints = run_rrsim(scene, rrsim::PathMethod::waypoints, opt.repeats);
+    print_rrsim_row(name, "waypoints", numbers.waypoints);
+    std::fflush(stdout);
+    scenes.push_back(std::move(numbers));
+  }
+
+  std::printf("\n== 2. OMPL 1.5 from the start to rrsim's IK goal (success = exact path that check_motion accepts; "
+              "median s\n      over successes; false = paths check_motion rejects; resolution = motion-check fraction "
+              "of the space's diagonal) ==\n");
+  std::printf("%-8s %-10s %8s %8s %6s %6s %10s  %s\n", "scene", "planner", "success", "median s", "false", "t-out",
+              "resolution", "notes");
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    const rrsim::Scene& scene = loaded[s];
+    SceneNumbers& numbers = scenes[s];
+    std::optional<Eigen::VectorXd> goal;
+    std::string why;
+    try {
+      const rrsim::IkResult ik = rrsim::solve_ik(scene);
+      if (!ik.solutions.empty()) goal = ik.solutions.front().q;
+      else why = "rrsim's IK found no goal: " + ik.failure;
+    } catch (const std::exception& e) {
+      why = std::string("solve_ik threw: ") + e.what();
+    }
+    if (!scene.start) why = "scene has no start";
+    if (!goal || !scene.start) {
+      std::printf("%-8s %-10s skipped: %s\n", numbers.name.c_str(), "OMPL", why.c_str());
+      continue;
+    }
+    numbers.have_goal = true;
+    numbers.rrt_connect = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::rrt_connect, opt);
+    print_ompl_row(numbers.name, "RRTConnect", numbers.rrt_connect, opt.seeds);
+    std::fflush(stdout);
+    numbers.prm = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::prm, opt);
+    print_ompl_row(numbers.name, "PRM", numbers.prm, opt.seeds);
+    std::fflush(stdout);
+  }
+
+  // The adapter on easy problems, so that the zeros above are OMPL's and not the adapter's: from
+  // the start to the pull-back path's second waypoint (one straight valid segment away) and to
+  // its waypoint a tenth of the way along.
+  std::printf("\nadapter check: RRTConnect, seed 1, %.3g s, from the start to waypoints of rrsim's pull-back path\n",
+              opt.ompl_seconds);
+  for (std::size_t s = 0; s < scenes.size(); ++s) {
+    const std::vector<Eigen::VectorXd>& path = scenes[s].pull_back.result.waypoints;
+    if (!scenes[s].pull_back.success() || path.size() < 2) continue;
+    for (const std::size_t index : {std::size_t{1}, std::max<std::size_t>(2, path.size() / 10)}) {
+      rrsim::bench::OmplOptions options;
+      options.seconds = opt.ompl_seconds;
+      const rrsim::bench::OmplRun run = rrsim::bench::plan_with_ompl(loaded[s], path.front(), path[index], options);
+      std::printf("  %-8s to waypoint %zu of %zu: %s in %.3f s, %zu states%s%s\n", scenes[s].name.c_str(), index,
+                  path.size(), run.success() ? "solved and verified" : (run.solved ? "FALSE success" : "not solved"),
+                  run.seconds, run.path.size(), run.problem.empty() ? "" : ": ", run.problem.c_str());
+      std::fflush(stdout);
+    }
+  }
+
+  std::printf("\n== 3. Speed-up: OMPL median time of successes / rrsim pull-back median time ==\n");
+  bool speed_pass = true;
+  std::vector<std::string> speed_lines;
+  for (const SceneNumbers& n : scenes) {
+    for (const auto& [planner, row] : {std::pair<const char*, const OmplRow*>{"RRTConnect", &n.rrt_connect},
+                                       std::pair<const char*, const OmplRow*>{"PRM", &n.prm}}) {
+      char line[320];
+      bool pass = false;
+      if (!n.have_goal) {
+        std::snprintf(line, sizeof line, "%-8s %-10s no OMPL run (no goal)", n.name.c_str(), planner);
+      } else if (row->success > 0) {
+        const double ompl_ms = median(row->success_s) * 1e3;
+        const double ratio = n.pull_back.median_ms / std::max(ompl_ms, 1e-12);
+        pass = n.pull_back.success() && 1.0 / ratio >= kSpeedupOverOmpl;
+        std::snprintf(line, sizeof line,
+                      "%-8s %-10s rrsim %.2f ms / OMPL %.1f ms = %.3g, i.e. %.3gx faster%s: %s (>= %.0fx)",
+                      n.name.c_str(), planner, n.pull_back.median_ms, ompl_ms, ratio, 1.0 / ratio,
+                      n.pull_back.success() ? "" : " (rrsim failed)", verdict(pass), kSpeedupOverOmpl);
+      } else {
+        pass = n.pull_back.success();
+        std::snprintf(line, sizeof line, "%-8s %-10s OMPL 0 successes; rrsim pull-back %s: %s (success where OMPL fails)",
+                      n.name.c_str(), planner, n.pull_back.success() ? "succeeds" : "fails", verdict(pass));
+      }
+      if (n.have_goal) speed_pass = speed_pass && pass;
+      std::printf("  %s\n", line);
+    }
+  }
+
+  std::printf("\n== Targets of issue 4 ==\n");
+  const SceneNumbers& paper14 = scenes[1];
+  const bool p14 = paper14.pull_back.success() && paper14.pull_back.median_ms < kPaper14PullBackMs;
+  std::printf("  paper14 pull-back path, validity proven, < %.0f ms: %s %.2f ms: %s\n", kPaper14PullBackMs,
+              paper14.pull_back.success() ? "proven," : "NOT proven,", paper14.pull_back.median_ms, verdict(p14));
+  std::printf("  >= %.0fx faster than OMPL's median where OMPL succeeds, success where it does not: %s\n",
+              kSpeedupOverOmpl, verdict(speed_pass));
+  std::printf("  success on >= 99%% of generated feasible scenes with a start: not measured by this program\n");
+  std::printf("load average at end: %s\n", load_average().c_str());
+  return 0;
+}
