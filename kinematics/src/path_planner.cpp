@@ -373,12 +373,25 @@ class Planner {
     const Eigen::VectorXd previous = q;
     Eigen::MatrixXd H(n, n), unused_H;
     Eigen::VectorXd g(n), unused_g;
-    double lambda = 1e-4;  // m^2 per rad^2
+    // Levenberg damping, m^2 per rad^2; it may grow far: a one-sided contact row met at its edge
+    // leaves only tiny steps that lower the cost.
+    double lambda = 1e-4;
     double f = cost(reference, body, lock, start, previous, d, q, true, H, g, start_pull, previous_pull);
-    for (int iteration = 0; iteration < 40 && lambda < 1e4; ++iteration) {
+    for (int iteration = 0; iteration < 60 && lambda < 1e9; ++iteration) {
       Eigen::MatrixXd A = H;
       A.diagonal().array() += lambda;
-      Eigen::VectorXd dq = -A.ldlt().solve(g);
+      Eigen::VectorXd b = g;
+      // A joint at a limit that the step would push beyond it is held (a bound-constrained step).
+      for (int j = 0; j < n; ++j) {
+        const JointLimit& l = scene_.robot.limits[static_cast<std::size_t>(j)];
+        if ((q[j] <= l.lower + 1e-12 && g[j] > 0.0) || (q[j] >= l.upper - 1e-12 && g[j] < 0.0)) {
+          A.row(j).setZero();
+          A.col(j).setZero();
+          A(j, j) = 1.0;
+          b[j] = 0.0;
+        }
+      }
+      Eigen::VectorXd dq = -A.ldlt().solve(b);
       const double largest = dq.cwiseAbs().maxCoeff();
       if (largest > 0.2) dq *= 0.2 / largest;
       Eigen::VectorXd trial = q + dq;
