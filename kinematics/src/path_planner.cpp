@@ -569,16 +569,24 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   const auto started = Clock::now();
   if (!scene.start) throw std::invalid_argument("the scene has no start configuration");
   if (!scene.goal) throw std::invalid_argument("the scene has no goal");
-  const IkResult ik = solve_ik(scene);
+  // Every goal solution, largest clearance first: the first one a path reaches is taken.
+  IkOptions ik_options;
+  ik_options.all = true;
+  const IkResult ik = solve_ik(scene, ik_options);
+  PathResult result;
+  result.method = to_string(options.method);
   if (ik.solutions.empty()) {
-    PathResult result;
-    result.method = to_string(options.method);
     result.status = PathStatus::no_goal;
     result.failure = "no goal solution: " + ik.failure;
-    result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
-    return result;
   }
-  PathResult result = plan_path(scene, ik.solutions.front().q, options);
+  for (std::size_t k = 0; k < ik.solutions.size(); ++k) {
+    PathResult attempt = plan_path(scene, ik.solutions[k].q, options);
+    if (k == 0 || attempt.status == PathStatus::found) result = std::move(attempt);
+    if (result.status == PathStatus::found) break;
+  }
+  if (result.status != PathStatus::found && ik.solutions.size() > 1) {
+    result.failure += " (from the first of " + std::to_string(ik.solutions.size()) + " goal solutions; none connected)";
+  }
   result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   return result;
 }

@@ -88,8 +88,9 @@ struct PathResult {
   std::string failure;                    ///< when not found: where it got stuck
 };
 
-/// Plans from scene.start to the scene's first IK solution. Throws std::invalid_argument when
-/// the scene has no start or no goal, or the start is not valid.
+/// Plans from scene.start to the scene's goal solutions (solve_ik with `all`), largest clearance
+/// first, taking the first one a path reaches. Throws std::invalid_argument when the scene has
+/// no start or no goal, or the start is not valid.
 PathResult plan_path(const Scene& scene, const PathOptions& options = {});
 
 /// Plans from scene.start to `goal_q` (a valid goal configuration).
