@@ -5,7 +5,7 @@
 //   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--quick]
 //
 // rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
-// (5; 3 with --quick), wall clock (std::chrono::steady_clock) around the whole call (IK of
+// (5; 3 with --quick; no further runs once 5 s are spent), wall clock (std::chrono::steady_clock) around the whole call (IK of
 // the goal included), median taken. The first path of each is checked again outside the
 // clock: it starts at the scene's start and every segment passes check_motion() (no robot
 // point moves more than 1 mm between checks) -- "proven".
@@ -46,6 +46,7 @@ using Clock = std::chrono::steady_clock;
 constexpr double kPaper14PullBackMs = 20.0;
 constexpr double kSpeedupOverOmpl = 100.0;
 constexpr int kTimeoutsInARow = 3;
+constexpr double kRepeatBudgetMs = 5000.0;  // per scene and planner: fewer repeats when planning is slow
 
 struct Options {
   double ompl_seconds = 10.0;
@@ -114,6 +115,7 @@ struct RrsimRow {
   bool found = false;     ///< status found
   bool proven = false;    ///< found, and the independent recheck passes
   double median_ms = 0.0;
+  int runs = 0;
   rrsim::PathResult result;
   std::string note;
   bool success() const { return found && proven; }
@@ -136,7 +138,8 @@ RrsimRow run_rrsim(const rrsim::Scene& scene, rrsim::PathMethod method, int repe
   rrsim::PathOptions options;
   options.method = method;
   std::vector<double> ms;
-  for (int r = 0; r < repeats; ++r) {
+  double spent_ms = 0.0;
+  for (int r = 0; r < repeats && (r == 0 || spent_ms < kRepeatBudgetMs); ++r) {
     rrsim::PathResult result;
     const auto started = Clock::now();
     try {
@@ -146,9 +149,11 @@ RrsimRow run_rrsim(const rrsim::Scene& scene, rrsim::PathMethod method, int repe
       return row;
     }
     ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - started).count());
+    spent_ms += ms.back();
     if (r == 0) row.result = std::move(result);
   }
   row.ran = true;
+  row.runs = static_cast<int>(ms.size());
   row.median_ms = median(ms);
   row.found = row.result.status == rrsim::PathStatus::found;
   if (!row.found) {
@@ -222,12 +227,12 @@ struct SceneNumbers {
 
 void print_rrsim_row(const std::string& scene, const char* method, const RrsimRow& r) {
   if (!r.ran) {
-    std::printf("%-8s %-10s %-7s %10s %5s %9s %9s %9s  %s\n", scene.c_str(), method, "no", "-", "-", "-", "-", "-",
-                r.note.c_str());
+    std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s  %s\n", scene.c_str(), method, "no", "-", "-", "-", "-", "-",
+                "-", r.note.c_str());
     return;
   }
-  std::printf("%-8s %-10s %-7s %10.2f %5zu %9.3f %9.3f %9.2f  %s\n", scene.c_str(), method,
-              r.success() ? "yes" : (r.found ? "FALSE" : "no"), r.median_ms, r.result.waypoints.size(),
+  std::printf("%-8s %-10s %-7s %10.2f %4d %5zu %9.3f %9.3f %9.2f  %s\n", scene.c_str(), method,
+              r.success() ? "yes" : (r.found ? "FALSE" : "no"), r.median_ms, r.runs, r.result.waypoints.size(),
               r.result.joint_length, r.result.tool_length, r.result.min_clearance * 1e3, r.note.c_str());
 }
 
@@ -240,7 +245,7 @@ void print_ompl_row(const std::string& scene, const char* planner, const OmplRow
     notes += "stopped after " + std::to_string(kTimeoutsInARow) + " time-outs in a row (" + std::to_string(r.runs) +
              " of " + std::to_string(seeds) + " seeds run)";
   }
-  std::printf("%-8s %-10s %4d/%-3d %8s %6d %6d %10.3g  %s\n", scene.c_str(), planner, r.success, seeds, median_text,
+  std::printf("%-8s %-10s %4d/%-3d %8s %6d %6d %10.3g  %s\n", scene.c_str(), planner, r.success, r.runs, median_text,
               r.false_success, r.timeouts, r.resolution, notes.c_str());
 }
 
@@ -263,7 +268,7 @@ int main(int argc, char** argv) {
   std::vector<SceneNumbers> scenes;
   std::printf("\n== 1. rrsim plan_path (time: wall clock of the whole call, IK included, median; proven = every "
               "segment\n      passes check_motion at 1 mm; length: joint space rad, tool tip m; clearance mm) ==\n");
-  std::printf("%-8s %-10s %-7s %10s %5s %9s %9s %9s  %s\n", "scene", "method", "proven", "median ms", "wpts",
+  std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s  %s\n", "scene", "method", "proven", "median ms", "runs", "wpts",
               "joint rad", "tool m", "clear mm", "notes");
   std::vector<rrsim::Scene> loaded;
   for (const std::string name : {"paper12", "paper14", "six"}) {
@@ -279,9 +284,9 @@ int main(int argc, char** argv) {
     scenes.push_back(std::move(numbers));
   }
 
-  std::printf("\n== 2. OMPL 1.5 from the start to rrsim's IK goal (success = exact path that check_motion accepts; "
-              "median s\n      over successes; false = paths check_motion rejects; resolution = motion-check fraction "
-              "of the space's diagonal) ==\n");
+  std::printf("\n== 2. OMPL 1.5 from the start to rrsim's IK goal (success = exact path that check_motion accepts,\n"
+              "      successes/runs; median s over successes; false = paths check_motion rejects; resolution =\n"
+              "      motion-check fraction of the space's diagonal) ==\n");
   std::printf("%-8s %-10s %8s %8s %6s %6s %10s  %s\n", "scene", "planner", "success", "median s", "false", "t-out",
               "resolution", "notes");
   for (std::size_t s = 0; s < scenes.size(); ++s) {
@@ -349,8 +354,8 @@ int main(int argc, char** argv) {
                       n.pull_back.success() ? "" : " (rrsim failed)", verdict(pass), kSpeedupOverOmpl);
       } else {
         pass = n.pull_back.success();
-        std::snprintf(line, sizeof line, "%-8s %-10s OMPL 0 successes; rrsim pull-back %s: %s (success where OMPL fails)",
-                      n.name.c_str(), planner, n.pull_back.success() ? "succeeds" : "fails", verdict(pass));
+        std::snprintf(line, sizeof line, "%-8s %-10s OMPL 0 successes in %d runs; rrsim pull-back %s: %s (success where OMPL fails)",
+                      n.name.c_str(), planner, row->runs, n.pull_back.success() ? "succeeds" : "fails", verdict(pass));
       }
       if (n.have_goal) speed_pass = speed_pass && pass;
       std::printf("  %s\n", line);
