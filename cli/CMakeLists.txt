@@ -7,6 +7,7 @@ add_executable(rrsim
   solve_command.cpp
   plan_command.cpp
   render_command.cpp
-  configuration_argument.cpp)
+  configuration_argument.cpp
+  output_file.cpp)
 target_link_libraries(rrsim PRIVATE rrsim::import rrsim::export CLI11::CLI11 rrsim_warnings)
 install(TARGETS rrsim EXPORT rrsimTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 #include "export_command.hpp"
 
-#include "rrsim/export/atomic_file.hpp"
+#include "output_file.hpp"
+
 #include "rrsim/export/urdf_export.hpp"
 #include "rrsim/import/scene_loader.hpp"
 
@@ -16,7 +17,7 @@ struct ExportOptions {
 
 int run_export(const ExportOptions& options) {
   const Scene scene = load_scene(options.scene);
-  write_file_atomically(options.urdf, chain_to_urdf(scene.robot, scene.name));
+  write_output(options.urdf, chain_to_urdf(scene.robot, scene.name));
   std::cout << "wrote " << options.urdf << " (" << scene.robot.dof() << " revolute joints)\n";
   return 0;
 }

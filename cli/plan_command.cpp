@@ -1,5 +1,7 @@
 #include "plan_command.hpp"
 
+#include "output_file.hpp"
+
 #include "rrsim/export/atomic_file.hpp"
 #include "rrsim/export/path_files.hpp"
 #include "rrsim/export/render_path.hpp"
@@ -24,14 +26,6 @@ struct PlanOptions {
   double max_acceleration = TimingLimits{}.max_acceleration;
   std::uint64_t seed = 1;
 };
-
-void write_output(const std::string& file, const std::string& text) {
-  // A user naming out/paper14.json means the folder too.
-  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
-  std::error_code ignored;
-  if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
-  write_file_atomically(file, text);
-}
 
 void render_path(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
   std::error_code error;

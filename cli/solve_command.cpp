@@ -1,5 +1,7 @@
 #include "solve_command.hpp"
 
+#include "output_file.hpp"
+
 #include "render_command.hpp"
 
 #include "rrsim/export/atomic_file.hpp"
@@ -33,13 +35,7 @@ int run_solve(const SolveOptions& options) {
   ik.method = options.method;
   ik.all = options.all;
   const IkResult result = solve_ik(scene, ik);
-  if (!options.json.empty()) {
-    // A user naming out/paper14.json means the folder too.
-    const std::filesystem::path folder = std::filesystem::path(options.json).parent_path();
-    std::error_code ignored;
-    if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
-    write_file_atomically(options.json, solutions_json(scene, result));
-  }
+  if (!options.json.empty()) write_output(options.json, solutions_json(scene, result));
   if (!options.render.empty()) render_solve_pictures(scene, result, options.method, options.render);
   std::cout << solutions_summary(scene, result);
   if (result.solutions.empty()) {

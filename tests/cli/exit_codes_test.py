@@ -36,7 +36,7 @@ def main():
         (["check", broken], 2, "robot.joints"),
         (["check", paper14, "--json"], 0, "\"joints\": 14"),
         (["export", paper14, "--urdf", os.path.join(tmp, "paper14.urdf")], 0, "14 revolute joints"),
-        (["export", paper14, "--urdf", os.path.join(tmp, "no", "such", "x.urdf")], 2, "x.urdf"),
+        (["export", paper14, "--urdf", os.path.join(broken, "x.urdf")], 2, "x.urdf"),  # a file is no folder
         (["export", paper14], 2, "--urdf"),
     ]
     failed = 0
