@@ -1,4 +1,5 @@
 find_package(benchmark REQUIRED)
+find_package(CLI11 REQUIRED)
 
 add_executable(rrsim_bench_foundation foundation_bench.cpp)
 target_link_libraries(rrsim_bench_foundation PRIVATE rrsim::import benchmark::benchmark rrsim_warnings)
@@ -22,7 +23,7 @@ endif()
 # The inverse-kinematics benchmark of issue 3 (plain main, prints tables): rrsim against the Newton
 # baseline, Newton with random restarts and, when KDL is found, KDL's LMA and NR_JL on pose-only goals.
 add_executable(rrsim_bench_ik ik_bench.cpp bench_stats.cpp)
-target_link_libraries(rrsim_bench_ik PRIVATE rrsim::import rrsim_warnings)
+target_link_libraries(rrsim_bench_ik PRIVATE rrsim::import CLI11::CLI11 rrsim_warnings)
 target_compile_definitions(rrsim_bench_ik PRIVATE RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(orocos_kdl_FOUND)
   target_link_libraries(rrsim_bench_ik PRIVATE rrsim_bench_peers)
@@ -43,7 +44,7 @@ if(ompl_FOUND)
   endforeach()
   add_executable(rrsim_bench_plan plan_bench.cpp ompl_peer.cpp bench_stats.cpp)
   target_include_directories(rrsim_bench_plan SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(rrsim_bench_plan PRIVATE rrsim::import ${rrsim_ompl_libraries} rrsim_warnings)
+  target_link_libraries(rrsim_bench_plan PRIVATE rrsim::import CLI11::CLI11 ${rrsim_ompl_libraries} rrsim_warnings)
   target_compile_definitions(rrsim_bench_plan PRIVATE RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()
   message(STATUS "OMPL not found (libompl-dev): rrsim_bench_plan is left out")

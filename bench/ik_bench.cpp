@@ -34,6 +34,8 @@
 #include "rrsim/kinematics/scene_generator.hpp"
 #include "rrsim/kinematics/validity.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -78,40 +80,20 @@ struct Options {
   std::optional<std::filesystem::path> fig11;
 };
 
-Options parse_options(int argc, char** argv) {
+/// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
+Options parse_options(CLI::App& app, int argc, char** argv) {
   Options o;
-  bool scenes_given = false;
-  bool targets_given = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    auto positive = [&](const std::string& text) {
-      const long v = std::stol(text);
-      if (v <= 0) throw std::invalid_argument(arg + " must be positive, got " + text);
-      return static_cast<int>(v);
-    };
-    if (arg == "--scenes") {
-      o.scenes = positive(value());
-      scenes_given = true;
-    } else if (arg == "--targets") {
-      o.targets = positive(value());
-      targets_given = true;
-    } else if (arg == "--seed") {
-      o.seed = std::stoull(value());
-    } else if (arg == "--quick") {
-      o.quick = true;
-    } else if (arg == "--fig11") {
-      o.fig11 = value();
-    } else {
-      throw std::invalid_argument("unknown option " + arg);
-    }
-  }
+  std::string fig11;
+  auto* scenes = app.add_option("--scenes", o.scenes, "generated scenes (default 1000)")->check(CLI::PositiveNumber);
+  auto* targets = app.add_option("--targets", o.targets, "pose-only targets (default 10000)")->check(CLI::PositiveNumber);
+  app.add_option("--seed", o.seed, "first seed (default 1)");
+  app.add_flag("--quick", o.quick, "small counts for a smoke test");
+  app.add_option("--fig11", fig11, "write fig11_paper12.csv and fig11_paper14.csv into this folder and stop");
+  app.parse(argc, argv);
+  if (!fig11.empty()) o.fig11 = fig11;
   if (o.quick) {
-    if (!scenes_given) o.scenes = 20;
-    if (!targets_given) o.targets = 200;
+    if (scenes->count() == 0) o.scenes = 20;
+    if (targets->count() == 0) o.targets = 200;
     o.repeats = 20;
   }
   return o;
@@ -667,14 +649,12 @@ int fig11(const Options& opt, const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"rrsim_bench_ik: inverse kinematics against Newton with restarts and KDL"};
   Options opt;
   try {
-    opt = parse_options(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rrsim_bench_ik: %s\nusage: rrsim_bench_ik [--scenes N] [--targets N] [--seed S] [--quick] "
-                         "[--fig11 DIR]\n",
-                 e.what());
-    return 2;
+    opt = parse_options(app, argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     if (opt.fig11) return fig11(opt, *opt.fig11);

@@ -18,6 +18,8 @@
 // of rrsim's pull-back path (one straight valid segment away, and a tenth of the way along), so
 // that zeros in the OMPL table are OMPL's and not the adapter's.
 
+#include <CLI/CLI.hpp>
+
 #include "bench_stats.hpp"
 #include "ompl_peer.hpp"
 
@@ -55,43 +57,19 @@ struct Options {
   bool quick = false;
 };
 
-Options parse_options(int argc, char** argv) {
+/// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
+Options parse_options(CLI::App& app, int argc, char** argv) {
   Options o;
-  bool seconds_given = false;
-  bool seeds_given = false;
-  bool repeats_given = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    auto positive_int = [&](const std::string& text) {
-      const long v = std::stol(text);
-      if (v <= 0) throw std::invalid_argument(arg + " must be positive, got " + text);
-      return static_cast<int>(v);
-    };
-    if (arg == "--ompl-seconds") {
-      const std::string text = value();
-      o.ompl_seconds = std::stod(text);
-      if (!(o.ompl_seconds > 0.0)) throw std::invalid_argument("--ompl-seconds must be positive, got " + text);
-      seconds_given = true;
-    } else if (arg == "--seeds") {
-      o.seeds = positive_int(value());
-      seeds_given = true;
-    } else if (arg == "--repeats") {
-      o.repeats = positive_int(value());
-      repeats_given = true;
-    } else if (arg == "--quick") {
-      o.quick = true;
-    } else {
-      throw std::invalid_argument("unknown option " + arg);
-    }
-  }
+  auto* seconds = app.add_option("--ompl-seconds", o.ompl_seconds, "time limit of one OMPL run (default 10)")
+                      ->check(CLI::PositiveNumber);
+  auto* seeds = app.add_option("--seeds", o.seeds, "OMPL runs per planner (default 10)")->check(CLI::PositiveNumber);
+  auto* repeats = app.add_option("--repeats", o.repeats, "rrsim runs per planner (default 5)")->check(CLI::PositiveNumber);
+  app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats");
+  app.parse(argc, argv);
   if (o.quick) {
-    if (!seconds_given) o.ompl_seconds = 2.0;
-    if (!seeds_given) o.seeds = 3;
-    if (!repeats_given) o.repeats = 3;
+    if (seconds->count() == 0) o.ompl_seconds = 2.0;
+    if (seeds->count() == 0) o.seeds = 3;
+    if (repeats->count() == 0) o.repeats = 3;
   }
   return o;
 }
@@ -252,14 +230,12 @@ void print_ompl_row(const std::string& scene, const char* planner, const OmplRow
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"rrsim_bench_plan: rrsim's planners against OMPL RRTConnect and PRM"};
   Options opt;
   try {
-    opt = parse_options(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rrsim_bench_plan: %s\nusage: rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] "
-                         "[--quick]\n",
-                 e.what());
-    return 2;
+    opt = parse_options(app, argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
   }
   std::printf("rrsim path-planning benchmark (issue 4)%s: rrsim %d runs per planner (median), OMPL seeds 1..%d, "
               "%.3g s per run\nload average at start: %s\n",
