@@ -11,7 +11,7 @@ packages=(
   liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libompl-dev
-  openscad assimp-testmodels
+  assimp-testmodels
   python3 python3-yaml
 )
 
