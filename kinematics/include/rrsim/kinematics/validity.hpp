@@ -41,6 +41,8 @@ struct ValidityReport {
   double position_error = 0.0;                 ///< metres, 0 without a goal
   double orientation_error = 0.0;              ///< radians, 0 without a goal rotation
   std::vector<PassageCheck> passages;
+  std::vector<ObstacleClearance> meshes;       ///< one per mesh obstacle, against the mesh itself (obstacle = mesh index)
+  double mesh_clearance = 0.0;                 ///< min over the meshes themselves (+inf when none)
   std::vector<std::string> problems;           ///< one line per violated condition
 };
 
