@@ -1,3 +1,4 @@
+find_package(assimp 5.2 REQUIRED)
 rrsim_add_layer(import
   SOURCES
     src/input_error.cpp
@@ -6,6 +7,8 @@ rrsim_add_layer(import
     src/yaml_fields.cpp
     src/urdf_import.cpp
     src/result_files.cpp
+    src/mesh_import.cpp
+    src/mesh_file_limits.cpp
   PUBLIC_DEPENDS rrsim::kinematics
-  PRIVATE_DEPENDS yaml-cpp ${urdfdom_LIBRARIES} nlohmann_json::nlohmann_json)
+  PRIVATE_DEPENDS yaml-cpp ${urdfdom_LIBRARIES} nlohmann_json::nlohmann_json assimp::assimp)
 target_include_directories(rrsim_import PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -7,3 +7,7 @@ rrsim_add_test(urdf_tests
     urdf_import_test.cpp
     urdf_roundtrip_test.cpp
   LIBS rrsim::import rrsim::export)
+rrsim_add_test(mesh_import_tests
+  SOURCES
+    mesh_import_test.cpp
+  LIBS rrsim::import)
