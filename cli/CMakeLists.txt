@@ -8,6 +8,7 @@ add_executable(rrsim
   plan_command.cpp
   render_command.cpp
   configuration_argument.cpp
-  output_file.cpp)
+  output_file.cpp
+  timeout_option.cpp)
 target_link_libraries(rrsim PRIVATE rrsim::import rrsim::export CLI11::CLI11 rrsim_warnings)
 install(TARGETS rrsim EXPORT rrsimTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
 #include "plan_command.hpp"
 
 #include "output_file.hpp"
+#include "timeout_option.hpp"
 
 #include "rrsim/export/atomic_file.hpp"
 #include "rrsim/export/path_files.hpp"
@@ -25,6 +26,7 @@ struct PlanOptions {
   double max_velocity = TimingLimits{}.max_velocity;
   double max_acceleration = TimingLimits{}.max_acceleration;
   std::uint64_t seed = 1;
+  double timeout = 0.0;  ///< seconds; 0: unlimited
 };
 
 void render_path(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
@@ -57,11 +59,16 @@ int run_plan(const PlanOptions& options) {
   plan.seed = options.seed;
   plan.timing = {options.max_velocity, options.max_acceleration};
   plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
+  plan.deadline = deadline_after(options.timeout);
   PathResult path;
   try {
     path = plan_path(scene, plan);
   } catch (const std::invalid_argument& error) {
     throw InputError(scene.source, 0, "start", error.what());
+  }
+  if (path.status == PathStatus::expired) {
+    std::cerr << "rrsim: " << budget_exhausted(scene.source.string(), options.timeout, path.failure) << "\n";
+    return 1;
   }
   std::cout << path_summary(scene, path);
   if (path.status != PathStatus::found) {
@@ -97,6 +104,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "rad/s^2 per joint for the time stamps (default 2; trapezoidal profile, stopping at each waypoint)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
+  add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });
 }
 

@@ -3,6 +3,7 @@
 #include "output_file.hpp"
 
 #include "render_command.hpp"
+#include "timeout_option.hpp"
 
 #include "rrsim/export/atomic_file.hpp"
 #include "rrsim/export/solutions_json.hpp"
@@ -22,6 +23,7 @@ struct SolveOptions {
   std::string render;
   IkMethod method = IkMethod::automatic;
   bool all = false;
+  double timeout = 0.0;  ///< seconds; 0: unlimited
 };
 
 int run_solve(const SolveOptions& options) {
@@ -34,8 +36,14 @@ int run_solve(const SolveOptions& options) {
   IkOptions ik;
   ik.method = options.method;
   ik.all = options.all;
+  ik.deadline = deadline_after(options.timeout);
   const IkResult result = solve_ik(scene, ik);
-  if (!options.json.empty()) write_output(options.json, solutions_json(scene, result));
+  if (result.expired) {
+    std::cerr << "rrsim: " << budget_exhausted(scene.source.string(), options.timeout, result.failure) << "\n";
+    return 1;
+  }
+  // A failed solve leaves an existing --json file as it was (the failure goes to stderr).
+  if (!options.json.empty() && !result.solutions.empty()) write_output(options.json, solutions_json(scene, result));
   if (!options.render.empty()) render_solve_pictures(scene, result, options.method, options.render);
   std::cout << solutions_summary(scene, result);
   if (result.solutions.empty()) {
@@ -58,6 +66,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
   solve->add_option("--json", options->json, "write rrsim-solutions/1 to this file");
   solve->add_option("--render", options->render, "write scene.png and convergence.png into this folder");
+  add_timeout_option(*solve, options->timeout);
   solve->callback([options, &exit_code] { exit_code = run_solve(*options); });
 }
 

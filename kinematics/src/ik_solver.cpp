@@ -186,6 +186,8 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   // the backbone through the openings, the user's start itself, then the backbone bulged the
   // other ways (turned about each piece's chord by 90, 180 and 270 degrees).
   for (int attempt = 0; attempt < (relaxable ? 2 : 1) * kSeeds; ++attempt) {
+    if (options.deadline.expired()) out.expired = true;
+    if (out.expired) break;
     const int seed = attempt % kSeeds;
     const ConstraintEquations& equations = attempt < kSeeds ? exact : relaxed;
     SweepWorkspace sweeps(chain, equations);
@@ -219,6 +221,10 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
       }
     }
     for (const auto& branches : combinations) {
+      if (options.deadline.expired()) {
+        out.expired = true;
+        break;
+      }
       ConstraintEquations eq = equations;
       Eigen::VectorXd q_start = initial;
       for (int round = 0; round < kContactRounds; ++round) {
@@ -285,7 +291,9 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   std::stable_sort(out.solutions.begin(), out.solutions.end(), [](const IkSolution& a, const IkSolution& b) {
     return a.report.min_clearance > b.report.min_clearance;
   });
-  if (out.solutions.empty()) {
+  if (out.expired) {
+    out.failure = "solving the inverse kinematics (" + std::to_string(out.candidates) + " candidates converged)";
+  } else if (out.solutions.empty()) {
     out.failure = (plan_failure.empty() ? "" : plan_failure + "; ") + best_problem;
   }
 }
@@ -328,8 +336,8 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
       solve_with_passages(with_passages, options, attempt);
       attempt.passages = "chosen automatically: " + describe_passages(scene, with_passages.passages);
       const bool solved = !attempt.solutions.empty();
-      if (solved || out.passages.empty()) out = std::move(attempt);
-      if (solved) break;
+      if (solved || out.passages.empty() || attempt.expired) out = std::move(attempt);
+      if (solved || out.expired) break;
     }
   }
   out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();

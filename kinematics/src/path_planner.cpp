@@ -81,6 +81,7 @@ class Planner {
   /// Connects qa to qb by straight segments, appending the waypoints after qa (qb last).
   bool connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int depth, std::vector<Eigen::VectorXd>& out) {
     report("connecting, " + std::to_string(out.size()) + " waypoints");
+    if (out_of_time()) return false;
     if (checks_left_ <= 0) {
       if (last_problem_.empty()) last_problem_ = "gave up after " + std::to_string(options_.max_checks) + " segment checks";
       return false;
@@ -175,6 +176,7 @@ class Planner {
     double d = 0.0, h = options_.step;
     while (d < total - 1e-12) {
       report("pulling back, " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
+      if (out_of_time()) return false;
       const double try_h = std::min(h, total - d);
       Eigen::VectorXd next = q;
       track(reference, body, lock, start, d + try_h, next, options_.start_pull, options_.previous_pull);
@@ -216,6 +218,7 @@ class Planner {
     double alpha = 0.0, h = 0.1;
     while (true) {
       report("straightening towards the start, " + std::to_string(out.size()) + " waypoints");
+      if (out_of_time()) return false;
       if (check_motion(scene_, ws_, q, target, options_.motion).valid) {
         out.push_back(target);
         return true;
@@ -238,6 +241,9 @@ class Planner {
   }
 
   std::string stuck() const { return stuck_; }
+  /// Whether the deadline stopped the planner, and what it was doing then.
+  bool expired() const { return expired_; }
+  std::string phase() const { return phase_; }
   std::string last_problem() const { return last_problem_; }
 
   bool valid(const Eigen::VectorXd& q) {
@@ -246,6 +252,7 @@ class Planner {
 
  private:
   void report(const std::string& what) {
+    phase_ = what;
     if (!options_.progress) return;
     const auto now = Clock::now();
     if (now - last_report_ < std::chrono::seconds(1)) return;
@@ -449,11 +456,22 @@ class Planner {
   double trail_arc_ = 0.0;         ///< arc length from which the body trails
   std::vector<double> joint_arc_;  ///< arc length from J1 of joint J(j+1), j = 0..n-1
   Eigen::VectorXd pull_;           ///< per-joint weight of the pull towards the start
-  std::string stuck_, last_problem_;
+  std::string stuck_, last_problem_, phase_;
+  bool expired_ = false;
+
+  bool out_of_time() {
+    expired_ = expired_ || options_.deadline.expired();
+    return expired_;
+  }
 };
 
-void measure(const Scene& scene, PathResult& result, const MotionOptions& motion) {
+/// Measures the final path with the motion check of every segment; returns the first problem
+/// (empty when every segment and the goal configuration are valid: the path's claim holds).
+std::string measure(const Scene& scene, PathResult& result, const MotionOptions& motion) {
   KinematicsWorkspace ws(scene.robot);
+  std::string problem;
+  const ValidityReport goal = check_configuration(scene, ws, result.waypoints.back());
+  if (!goal.valid) problem = "the last waypoint is not a valid goal configuration: " + goal.problems.front();
   result.min_clearance = std::numeric_limits<double>::infinity();
   result.joint_length = result.tool_length = 0.0;
   result.motion_samples = 0;
@@ -462,6 +480,7 @@ void measure(const Scene& scene, PathResult& result, const MotionOptions& motion
     const Eigen::VectorXd& a = result.waypoints[k];
     const Eigen::VectorXd& b = result.waypoints[k + 1];
     const MotionCheck check = check_motion(scene, ws, a, b, motion);
+    if (!check.valid && problem.empty()) problem = "segment " + std::to_string(k) + " fails: " + check.problem;
     result.min_clearance = std::min(result.min_clearance, check.min_clearance);
     result.motion_samples += check.samples;
     result.joint_length += (b - a).norm();
@@ -473,6 +492,7 @@ void measure(const Scene& scene, PathResult& result, const MotionOptions& motion
       previous = ws.tool.translation();
     }
   }
+  return problem;
 }
 
 }  // namespace
@@ -552,14 +572,22 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
                        std::to_string(options.max_depth) + " subdivisions: " + planner.last_problem();
     }
   }
-  if (found) {
+  if (planner.expired()) {
+    result.status = PathStatus::expired;
+    result.failure = "planning the path (" + planner.phase() + ")";
+  } else if (found) {
     forward.front() = start;
     forward.back() = goal_q;
     result.status = PathStatus::found;
     result.waypoints = std::move(forward);
     result.t = time_parameterise(result.waypoints, options.timing);
     result.events = path_events(scene, result.waypoints);
-    measure(scene, result, options.motion);
+    // Every path handed out has passed the exact validity test end to end, whatever built it.
+    const std::string problem = measure(scene, result, options.motion);
+    if (!problem.empty()) {
+      result.status = PathStatus::stuck;
+      result.failure = "the planned path fails its own validity test: " + problem;
+    }
   }
   result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   return result;
@@ -572,19 +600,24 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   // Every goal solution, largest clearance first: the first one a path reaches is taken.
   IkOptions ik_options;
   ik_options.all = true;
+  ik_options.deadline = options.deadline;
   const IkResult ik = solve_ik(scene, ik_options);
   PathResult result;
   result.method = to_string(options.method);
-  if (ik.solutions.empty()) {
+  if (ik.expired) {
+    result.status = PathStatus::expired;
+    result.failure = ik.failure;
+  } else if (ik.solutions.empty()) {
     result.status = PathStatus::no_goal;
     result.failure = "no goal solution: " + ik.failure;
   }
-  for (std::size_t k = 0; k < ik.solutions.size(); ++k) {
+  for (std::size_t k = 0; k < ik.solutions.size() && !ik.expired; ++k) {
     PathResult attempt = plan_path(scene, ik.solutions[k].q, options);
-    if (k == 0 || attempt.status == PathStatus::found) result = std::move(attempt);
-    if (result.status == PathStatus::found) break;
+    const bool stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
+    if (k == 0 || stop) result = std::move(attempt);
+    if (stop) break;
   }
-  if (result.status != PathStatus::found && ik.solutions.size() > 1) {
+  if (result.status != PathStatus::found && result.status != PathStatus::expired && ik.solutions.size() > 1) {
     result.failure += " (from the first of " + std::to_string(ik.solutions.size()) + " goal solutions; none connected)";
   }
   result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();

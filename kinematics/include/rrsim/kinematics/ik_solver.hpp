@@ -12,6 +12,7 @@
 /// first branches is converged, the valid ones kept, duplicates removed (1e-3 rad in every
 /// joint) and sorted by clearance, largest first.
 
+#include "rrsim/kinematics/deadline.hpp"
 #include "rrsim/kinematics/semi_analytic_solver.hpp"
 #include "rrsim/kinematics/validity.hpp"
 
@@ -38,6 +39,7 @@ struct IkOptions {
   ConvergenceTolerance tolerance;
   int max_iterations = 200;
   bool record_history = false;  ///< keep the residual per iteration of the first candidate
+  Deadline deadline;            ///< checked before each candidate; on expiry the solve stops (IkResult::expired)
 };
 
 /// One valid solution.
@@ -59,6 +61,7 @@ struct IkResult {
   double solve_us = 0.0;              ///< wall time of the solve alone
   std::vector<double> history;        ///< residual per iteration of the first candidate (when recorded)
   std::string failure;                ///< when no solution: which constraint and the best residual
+  bool expired = false;               ///< the deadline passed: stopped early, `failure` says where
   Eigen::VectorXd initial;            ///< the analytic initial value
 };
 

@@ -23,6 +23,7 @@
 /// Events: between consecutive waypoints, each joint (and the tool tip) whose side of a wall's
 /// mid-plane changes inside the wall's extent: "J10 passed through wall2".
 
+#include "rrsim/kinematics/deadline.hpp"
 #include "rrsim/kinematics/path_timing.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
 
@@ -62,10 +63,11 @@ struct PathOptions {
   MotionOptions motion;
   TimingLimits timing;
   std::function<void(const std::string&)> progress;  ///< called about once a second while planning
+  Deadline deadline;            ///< checked in every loop of the planner and the goal IK; on expiry: PathStatus::expired
 };
 
 /// How planning ended.
-enum class PathStatus { found, no_goal, stuck };
+enum class PathStatus { found, no_goal, stuck, expired };
 
 /// Something that happened on the way to waypoint `index`.
 struct PathEvent {
@@ -81,11 +83,12 @@ struct PathResult {
   std::vector<double> t;                  ///< seconds (path_timing.hpp)
   std::vector<PathEvent> events;          ///< in order of index
   double min_clearance = 0.0;             ///< over every checked sample, metres
+  double mesh_clearance = 0.0;            ///< to the mesh obstacles themselves, over the same samples (+inf when none)
   double joint_length = 0.0;              ///< sum of |q_(k+1) - q_k|, radians
   double tool_length = 0.0;               ///< length of the tool tip's path, metres
   double plan_us = 0.0;                   ///< wall time of planning (IK of the goal included)
   int motion_samples = 0;                 ///< configurations checked on the final segments
-  std::string failure;                    ///< when not found: where it got stuck
+  std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
 
 /// Plans from scene.start to the scene's goal solutions (solve_ik with `all`), largest clearance
