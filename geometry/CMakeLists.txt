@@ -1,3 +1,4 @@
+find_package(CGAL 5.5 REQUIRED)
 rrsim_add_layer(geometry
   SOURCES
     src/obstacles.cpp
@@ -6,4 +7,6 @@ rrsim_add_layer(geometry
     src/pillar_distance.cpp
     src/wall_distance.cpp
     src/obstacle_distance.cpp
-  PUBLIC_DEPENDS Eigen3::Eigen)
+    src/mesh_repair.cpp
+  PUBLIC_DEPENDS Eigen3::Eigen
+  PRIVATE_DEPENDS CGAL::CGAL)

@@ -1,6 +1,7 @@
 #include "rrsim/import/mesh_import.hpp"
 
 #include "mesh_file_limits.hpp"
+#include "rrsim/geometry/mesh_repair.hpp"
 #include "rrsim/import/input_error.hpp"
 
 #include <assimp/Importer.hpp>
@@ -108,6 +109,20 @@ TriangleMesh node_mesh(const fs::path& file, const aiScene& scene, const NodeIns
   return mesh;
 }
 
+// The repair's findings that a user should hear of, one line each.
+void report_repair(const std::string& name, const MeshRepairReport& r, std::vector<std::string>& warnings) {
+  const std::string who = "object '" + name + "': ";
+  auto say = [&](std::size_t n, const std::string& what) {
+    if (n > 0) warnings.push_back(who + std::to_string(n) + " " + what);
+  };
+  if (!r.closed) warnings.push_back(who + "open mesh (" + std::to_string(r.border_edges) + " border edges)");
+  say(r.non_manifold_edges, "non-manifold edges");
+  say(r.non_manifold_vertices, "non-manifold vertices split");
+  say(r.degenerate_triangles, "degenerate triangles removed");
+  say(r.duplicate_triangles, "duplicate triangles removed");
+  say(r.reoriented_triangles, "triangles reoriented");
+}
+
 const aiScene* read_scene(Assimp::Importer& importer, const fs::path& file) {
   // Normals would keep STL's coincident corners apart when identical vertices are joined;
   // nothing but positions is used.
@@ -171,8 +186,16 @@ ImportedMesh import_mesh(const fs::path& file, const MeshImportOptions& options)
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     MeshObject object;
     object.name = object_name(*scene, *nodes[k].node, k, used);
-    object.mesh = node_mesh(file, *scene, nodes[k], X_WF * nodes[k].X_FN, object.name);
-    if (object.mesh.triangles.empty()) continue;
+    const TriangleMesh soup = node_mesh(file, *scene, nodes[k], X_WF * nodes[k].X_FN, object.name);
+    if (soup.triangles.empty()) continue;
+    RepairedMesh repaired = repair_mesh(soup);
+    if (repaired.mesh.triangles.empty()) {
+      result.warnings.push_back("object '" + object.name + "': dropped, all of its " +
+                                std::to_string(soup.triangles.size()) + " triangles are degenerate");
+      continue;
+    }
+    report_repair(object.name, repaired.report, result.warnings);
+    object.mesh = std::move(repaired.mesh);
     result.objects.push_back(std::move(object));
   }
   if (result.objects.empty()) refuse(file, "no triangles");

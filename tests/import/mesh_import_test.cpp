@@ -226,6 +226,52 @@ TEST_F(MeshImportTest, SharedDeskHasFourObjectsInItsBox) {
   EXPECT_NEAR(box.hi.z(), 0.2, 1e-6);
 }
 
+std::string obj_of(const SoupMesh& m, const std::string& extra = {}) {
+  int offset = 1;
+  return test::obj_object(m, "part", offset) + extra;
+}
+
+TEST_F(MeshImportTest, InwardCubeIsTurnedOutward) {
+  SoupMesh cube = test::unit_cube();
+  for (auto& t : cube.triangles) std::swap(t[1], t[2]);
+  const ImportedMesh m = import_mesh(write("inward.obj", obj_of(cube)));
+  ASSERT_EQ(m.objects.size(), 1u);
+  EXPECT_NEAR(signed_volume(m.objects[0].mesh), 1.0, 1e-12);
+  EXPECT_TRUE(has_warning(m, "object 'part': 12 triangles reoriented"));
+}
+
+TEST_F(MeshImportTest, TwoFlippedTrianglesAreReoriented) {
+  SoupMesh cube = test::unit_cube();
+  std::swap(cube.triangles[3][1], cube.triangles[3][2]);
+  std::swap(cube.triangles[8][1], cube.triangles[8][2]);
+  const ImportedMesh m = import_mesh(write("flipped.obj", obj_of(cube)));
+  ASSERT_EQ(m.objects.size(), 1u);
+  EXPECT_EQ(m.objects[0].mesh.triangles.size(), 12u);
+  EXPECT_NEAR(signed_volume(m.objects[0].mesh), 1.0, 1e-12);
+  EXPECT_TRUE(has_warning(m, "2 triangles reoriented"));
+  EXPECT_FALSE(has_warning(m, "open mesh"));
+}
+
+TEST_F(MeshImportTest, OpenBoxGivesAWarning) {
+  SoupMesh box = test::unit_cube();
+  box.triangles.erase(box.triangles.begin() + 2, box.triangles.begin() + 4);  // the top
+  const ImportedMesh m = import_mesh(write("open.obj", obj_of(box)));
+  ASSERT_EQ(m.objects.size(), 1u);
+  EXPECT_EQ(m.objects[0].mesh.triangles.size(), 10u);
+  EXPECT_TRUE(has_warning(m, "object 'part': open mesh (4 border edges)"));
+}
+
+// A triangle with a repeated corner and one with collinear corners are removed; the cube stays closed.
+TEST_F(MeshImportTest, DegenerateTrianglesAreRemovedWithAWarning) {
+  const ImportedMesh m = import_mesh(write("degenerate.obj", obj_of(test::unit_cube(), "v 0.5 0 0\nf 1 9 2\nf 1 1 2\n")));
+  ASSERT_EQ(m.objects.size(), 1u);
+  EXPECT_EQ(m.objects[0].mesh.triangles.size(), 12u);
+  EXPECT_EQ(m.objects[0].mesh.vertices.size(), 8u);
+  EXPECT_NEAR(signed_volume(m.objects[0].mesh), 1.0, 1e-12);
+  EXPECT_TRUE(has_warning(m, "degenerate triangles removed")) << (m.warnings.empty() ? "" : m.warnings.front());
+  EXPECT_FALSE(has_warning(m, "open mesh"));
+}
+
 TEST_F(MeshImportTest, MissingFileIsRefused) {
   EXPECT_NE(refusal(dir_ / "nothing.stl").find("no such file"), std::string::npos);
 }
