@@ -161,6 +161,8 @@ ImportedMesh import_mesh(const fs::path& file, const MeshImportOptions& options)
     if (why.empty()) why = "unknown format";
     // SortByPType removing every mesh: the file held only points or lines.
     if (why.find("No meshes remaining") != std::string::npos) refuse(file, "no triangles (only points or lines)");
+    for (const char* empty : {"contains no faces", "has no faces", "mNumMeshes is 0", "contains no vertices"})
+      if (why.find(empty) != std::string::npos) refuse(file, "no triangles (assimp: " + why + ")");
     refuse(file, "assimp: " + why);
   }
   if (scene->mRootNode == nullptr) refuse(file, "no triangles (no scene graph)");

@@ -56,3 +56,10 @@ foreach(stem paper12 paper14)
                    --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml)
   set_tests_properties(cli.plan_passes_rrcheck.${stem} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# Every file of Debian's assimp-testmodels is imported or refused with one line, none crashes
+# or hangs (rrsim_mesh_probe, 10 s each, in parallel).
+add_test(NAME cli.mesh_testmodels
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_testmodels.py
+                 --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 10 --all-files)
+set_tests_properties(cli.mesh_testmodels PROPERTIES TIMEOUT 300)

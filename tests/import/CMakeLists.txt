@@ -11,3 +11,5 @@ rrsim_add_test(mesh_import_tests
   SOURCES
     mesh_import_test.cpp
   LIBS rrsim::import)
+add_executable(rrsim_mesh_probe mesh_probe.cpp)
+target_link_libraries(rrsim_mesh_probe PRIVATE rrsim::import rrsim_warnings)
