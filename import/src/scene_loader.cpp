@@ -1,5 +1,6 @@
 #include "rrsim/import/scene_loader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -27,12 +28,32 @@ constexpr double kLimitSlack = 1e-9;
 
 double to_degrees(double radians) { return radians / detail::kRadiansPerDegree; }
 
+// yaml-cpp quotes the offending character; a control byte would garble the one-line message.
+std::string printable(const std::string& message) {
+  std::string out;
+  for (const char c : message) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte != 0x7f) {
+      out += c;
+    } else {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += std::string("\\x") + kHex[byte >> 4] + kHex[byte & 0xf];
+    }
+  }
+  return out;
+}
+
 YAML::Node parse_document(std::string_view text, const fs::path& file) {
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    throw InputError(file, static_cast<int>(line), "",
+                     "not a text file (a NUL byte at offset " + std::to_string(nul) + "); expected YAML or JSON");
+  }
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(std::string(text));
   } catch (const YAML::Exception& error) {
-    throw InputError(file, error.mark.is_null() ? 0 : error.mark.line + 1, "", "YAML syntax error: " + error.msg);
+    throw InputError(file, error.mark.is_null() ? 0 : error.mark.line + 1, "", "YAML syntax error: " + printable(error.msg));
   }
   if (documents.empty() || (documents.size() == 1 && documents.front().IsNull())) {
     throw InputError(file, 0, "", "the file is empty; expected a scene mapping starting with format: rrsim-scene/1");
@@ -193,6 +214,23 @@ std::size_t find_wall(const Field& field, const Scene& scene) {
   field.fail("no obstacle named '" + name + "'; the obstacles are: " + (names.empty() ? "(none)" : names));
 }
 
+// A link of radius r (plus the margin) cannot cross an opening narrower than that at the
+// wall's mid-plane, however it tilts: such a passage can never hold.
+void require_room(const Field& field, const Scene& scene, const Passage& p) {
+  const Wall& wall = std::get<Wall>(scene.obstacles[p.obstacle].shape);
+  const double needed = scene.robot.radius + std::max(scene.solver.margin, 0.0);
+  double widest = 0.0;
+  for (const Opening& o : wall.openings) widest = std::max(widest, o.half_width);
+  if (widest >= needed) return;
+  const bool hole = wall.openings.size() == 1 && wall.openings.front().type == OpeningType::hole;
+  field.fail("link L" + std::to_string(p.link) + " (radius " + format_number(scene.robot.radius) + " m" +
+             (scene.solver.margin > 0.0 ? " plus margin " + format_number(scene.solver.margin) + " m" : "") +
+             ") cannot pass through '" + scene.obstacles[p.obstacle].name + "': its " +
+             (wall.openings.size() > 1 ? "widest opening has half-width "
+                                       : hole ? "hole has radius " : "gap has half-width ") +
+             format_number(widest) + " m");
+}
+
 std::vector<Passage> read_passages(const Field& field, const Scene& scene) {
   std::vector<Passage> passages;
   for (const Field& item : field.items("a list of {obstacle: name, link: index}")) {
@@ -201,6 +239,7 @@ std::vector<Passage> read_passages(const Field& field, const Scene& scene) {
     Passage p;
     p.obstacle = find_wall(passage.get("obstacle"), scene);
     p.link = static_cast<int>(detail::integer(passage.get("link"), 0, scene.robot.dof()));
+    require_room(item, scene, p);
     passages.push_back(p);
   }
   return passages;
@@ -262,8 +301,8 @@ Scene parse_scene(std::string_view text, const fs::path& file) {
   }
   if (const auto goal = scene_map.find("goal")) scene.goal = read_goal(*goal);
   if (const auto start = scene_map.find("start")) scene.start = read_start(*start, scene.robot);
+  if (const auto solver = scene_map.find("solver")) scene.solver = read_solver(*solver);  // passages need the margin
   if (const auto passages = scene_map.find("passages")) scene.passages = read_passages(*passages, scene);
-  if (const auto solver = scene_map.find("solver")) scene.solver = read_solver(*solver);
   return scene;
 }
 
