@@ -2,7 +2,6 @@
 
 #include "configuration_argument.hpp"
 #include "rrsim/export/check_report.hpp"
-#include "rrsim/import/input_error.hpp"
 #include "rrsim/import/scene_loader.hpp"
 
 #include <iostream>
@@ -26,10 +25,6 @@ int run_check(const CheckOptions& options) {
   KinematicsWorkspace ws(scene.robot);
   if (scene.start) result.start = check_configuration(scene, ws, *scene.start, {.require_goal = false, .require_passages = false});
   if (!options.q_degrees.empty()) {
-    if (!scene.meshes.empty()) {
-      throw InputError(scene.source, 0, "obstacles", "mesh obstacle '" + scene.meshes.front().name +
-                                                         "' is not supported yet, so --q cannot be checked against it");
-    }
     result.q = parse_degrees(options.q_degrees, scene.robot.dof(), "--q");
     result.configuration = check_configuration(scene, ws, *result.q);
   }

@@ -49,6 +49,10 @@ nlohmann::json report_json(const Scene& scene, const ValidityReport& report) {
     clearances.push_back({{"obstacle", scene.obstacles[c.obstacle].name}, {"clearance", number(c.clearance)},
                           {"link", c.link}, {"t", c.t}});
   }
+  for (const ObstacleClearance& c : report.meshes) {
+    clearances.push_back({{"obstacle", scene.meshes[c.obstacle].name}, {"mesh", true}, {"clearance", number(c.clearance)},
+                          {"link", c.link}});
+  }
   nlohmann::json passages = nlohmann::json::array();
   for (const PassageCheck& p : report.passages) {
     passages.push_back({{"obstacle", scene.obstacles[p.passage.obstacle].name}, {"link", p.passage.link},
@@ -76,6 +80,10 @@ void append_report_text(std::ostringstream& out, const Scene& scene, const Valid
   for (const ObstacleClearance& c : report.obstacles) {
     out << "  clearance to " << scene.obstacles[c.obstacle].name << ": " << c.clearance << " m (L" << c.link
         << ")\n";
+  }
+  for (const ObstacleClearance& c : report.meshes) {
+    out << "  clearance to the mesh " << scene.meshes[c.obstacle].name << " itself: " << c.clearance << " m (L"
+        << c.link << ")\n";
   }
   if (report.self_pair_first >= 0) {
     out << "  self-clearance: " << report.self_clearance << " m (L" << report.self_pair_first << ", L"
@@ -136,8 +144,12 @@ std::string check_report_text(const CheckResult& result) {
     out << "  " << obstacle.name << ": " << describe_obstacle(obstacle, robot.radius) << "\n";
   }
   for (const MeshObstacle& mesh : scene.meshes) {
-    out << "  " << mesh.name << ": mesh " << mesh.file.string() << " (scale " << mesh.scale
-        << "), not modeled: mesh obstacles are not supported yet\n";
+    out << "  " << mesh.name << ": mesh " << mesh.file.string() << " (scale " << mesh.scale << "), "
+        << (mesh.mesh ? mesh.mesh->triangles.size() : 0) << " triangles modeled by " << mesh.primitives.size()
+        << " primitives in " << mesh.model.seconds * 1000.0 << " ms: coverage " << mesh.model.coverage * 100.0
+        << "%, worst point outside " << mesh.model.worst_outside << " m, Hausdorff gap " << mesh.model.hausdorff_gap
+        << " m\n";
+    for (const std::string& warning : mesh.model.warnings) out << "    warning: " << warning << "\n";
   }
   if (scene.goal) {
     out << "goal: position " << vec_text(scene.goal->position);
@@ -152,7 +164,7 @@ std::string check_report_text(const CheckResult& result) {
   }
   if (result.start) {
     out << "start: " << (result.start->valid ? "collision-free" : "NOT collision-free")
-        << (scene.meshes.empty() ? "" : " (against the primitives only: meshes are not checked yet)") << "\n";
+        << "\n";
     if (!result.start->valid) {
       for (const std::string& problem : result.start->problems) out << "    - " << problem << "\n";
     }
@@ -174,7 +186,17 @@ std::string check_report_json(const CheckResult& result) {
                          {"description", describe_obstacle(obstacle, scene.robot.radius)}});
   }
   for (const MeshObstacle& mesh : scene.meshes) {
-    obstacles.push_back({{"name", mesh.name}, {"type", "mesh"}, {"file", mesh.file.string()}, {"modeled", false}});
+    nlohmann::json primitives = nlohmann::json::array();
+    for (const std::size_t k : mesh.primitives) primitives.push_back(scene.obstacles[k].name);
+    obstacles.push_back({{"name", mesh.name},
+                         {"type", "mesh"},
+                         {"file", mesh.file.string()},
+                         {"triangles", mesh.mesh ? mesh.mesh->triangles.size() : 0},
+                         {"primitives", primitives},
+                         {"coverage", mesh.model.coverage},
+                         {"worst_outside", mesh.model.worst_outside},
+                         {"hausdorff_gap", mesh.model.hausdorff_gap},
+                         {"warnings", mesh.model.warnings}});
   }
   nlohmann::json doc = {{"format", "rrsim-check/1"},
                         {"scene", scene.name},

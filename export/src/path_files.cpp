@@ -30,6 +30,10 @@ std::string path_json(const Scene& scene, const PathResult& path) {
         {"tool_length", path.tool_length},
         {"duration", path.t.empty() ? 0.0 : path.t.back()},
         {"motion_samples", path.motion_samples}}}};
+  if (!scene.meshes.empty()) {
+    doc["mesh_clearance"] =
+        std::isfinite(path.mesh_clearance) ? nlohmann::json(path.mesh_clearance) : nlohmann::json(nullptr);
+  }
   return doc.dump(2) + "\n";
 }
 
@@ -61,6 +65,7 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   out << "  joint-space length " << path.joint_length << " rad, tool path " << path.tool_length << " m\n";
   out << "  min clearance " << path.min_clearance << " m over " << path.motion_samples
       << " configurations (no robot point moves more than 1 mm between two)\n";
+  if (!scene.meshes.empty()) out << "  min clearance to the meshes themselves " << path.mesh_clearance << " m\n";
   out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
       << " s (trapezoidal per segment, stopping at each waypoint)\n";
   for (const PathEvent& e : path.events) out << "  @" << e.index << ": " << e.text << "\n";

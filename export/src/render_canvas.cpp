@@ -195,6 +195,24 @@ void arrow(cv::Mat& m, const Eigen::Vector2d& a, const Eigen::Vector2d& b, Rgb c
   cv::arrowedLine(m, fine(a), fine(b), bgr(colour), thickness, cv::LINE_AA, kShift, 12.0 / std::max(12.0, (b - a).norm()));
 }
 
+// A mesh obstacle's silhouette (the union of its projected triangles) as a thin outline over
+// the picture, so that the mesh and the primitives modeling it can be compared.
+void draw_mesh_outlines(cv::Mat& view, const Scene& scene, const Projection& pr, const Eigen::Vector2d& origin,
+                        Rgb colour) {
+  for (const MeshObstacle& mesh : scene.meshes) {
+    if (!mesh.mesh) continue;
+    cv::Mat mask = cv::Mat::zeros(view.rows, view.cols, CV_8U);
+    for (const auto& t : mesh.mesh->triangles) {
+      cv::Point corners[3];
+      for (int c = 0; c < 3; ++c) corners[c] = pt(pr.to_pixel(mesh.mesh->vertices[t[c]]) - origin);
+      cv::fillConvexPoly(mask, corners, 3, cv::Scalar(255), cv::LINE_8);
+    }
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(mask, contours, cv::RETR_LIST, cv::CHAIN_APPROX_SIMPLE);
+    cv::polylines(view, contours, true, bgr(colour), 1, cv::LINE_AA);
+  }
+}
+
 std::string millimetres(double metres) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f mm", metres * 1000.0);
@@ -307,6 +325,8 @@ void draw_configuration(cv::Mat& canvas, const PixelRect& panel, const Scene& sc
     }
     if (slot < layers.size()) composite(canvas, panel, layers[slot]);
   }
+
+  draw_mesh_outlines(view, scene, pr, o, style.mesh_outline);
 
   // Frames: the goal as long light arrows about a ring, the tool as short strong arrows.
   const double tool_arrow = 55.0, goal_arrow = 80.0;

@@ -29,6 +29,7 @@ std::string solutions_json(const Scene& scene, const IkResult& result) {
                             {"passages", passages},
                             {"branch", s.branch},
                             {"iterations", s.iterations}};
+    if (!scene.meshes.empty()) entry["mesh_clearance"] = s.report.mesh_clearance;
     solutions.push_back(entry);
   }
   nlohmann::json doc = {{"format", "rrsim-solutions/1"},
@@ -55,7 +56,9 @@ std::string solutions_summary(const Scene& scene, const IkResult& result) {
   if (!result.passages.empty()) out << "  passages " << result.passages << "\n";
   for (std::size_t k = 0; k < result.solutions.size(); ++k) {
     const IkSolution& s = result.solutions[k];
-    out << "  #" << k + 1 << ": clearance " << s.report.min_clearance << " m, pose error " << s.report.position_error
+    out << "  #" << k + 1 << ": clearance " << s.report.min_clearance << " m";
+    if (!scene.meshes.empty()) out << " (to the meshes themselves " << s.report.mesh_clearance << " m)";
+    out << ", pose error " << s.report.position_error
         << " m / " << s.report.orientation_error << " rad, " << s.iterations << " iterations, branches " << s.branch
         << "\n";
   }

@@ -473,6 +473,7 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
   const ValidityReport goal = check_configuration(scene, ws, result.waypoints.back());
   if (!goal.valid) problem = "the last waypoint is not a valid goal configuration: " + goal.problems.front();
   result.min_clearance = std::numeric_limits<double>::infinity();
+  result.mesh_clearance = std::numeric_limits<double>::infinity();
   result.joint_length = result.tool_length = 0.0;
   result.motion_samples = 0;
   constexpr int kToolSamples = 8;
@@ -482,6 +483,7 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
     const MotionCheck check = check_motion(scene, ws, a, b, motion);
     if (!check.valid && problem.empty()) problem = "segment " + std::to_string(k) + " fails: " + check.problem;
     result.min_clearance = std::min(result.min_clearance, check.min_clearance);
+    result.mesh_clearance = std::min(result.mesh_clearance, check.mesh_clearance);
     result.motion_samples += check.samples;
     result.joint_length += (b - a).norm();
     Vec3 previous = tool_pose(scene.robot, a).translation();

@@ -31,6 +31,7 @@ MotionCheck check_motion(const Scene& scene, KinematicsWorkspace& ws, const Eige
   const ValidityOptions path_validity{.require_goal = false, .require_passages = false};
   MotionCheck result;
   result.min_clearance = std::numeric_limits<double>::infinity();
+  result.mesh_clearance = std::numeric_limits<double>::infinity();
   Eigen::VectorXd q(qa.size());
   for (int k = 0; k <= steps; ++k) {
     const double t = static_cast<double>(k) / steps;
@@ -38,6 +39,7 @@ MotionCheck check_motion(const Scene& scene, KinematicsWorkspace& ws, const Eige
     const ValidityReport report = check_configuration(scene, ws, q, path_validity);
     ++result.samples;
     result.min_clearance = std::min(result.min_clearance, report.min_clearance);
+    result.mesh_clearance = std::min(result.mesh_clearance, report.mesh_clearance);
     if (!report.valid) {
       result.valid = false;
       result.invalid_t = t;

@@ -41,6 +41,7 @@ struct RenderStyle {
   Rgb axis_y = OkabeIto::bluish_green;
   Rgb axis_z = OkabeIto::blue;
   Rgb clearance = OkabeIto::reddish_purple;
+  Rgb mesh_outline{90, 90, 90};       ///< silhouette of a mesh obstacle itself, over its model
   Rgb semi_curve = OkabeIto::blue;
   Rgb newton_curve = OkabeIto::vermillion;
   Rgb other_curve = OkabeIto::bluish_green;
