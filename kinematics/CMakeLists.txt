@@ -6,6 +6,7 @@ rrsim_add_layer(kinematics
     src/validity.cpp
     src/constraint_equations.cpp
     src/newton_solver.cpp
+    src/pose_solver.cpp
     src/backbone.cpp
     src/sweep_plan.cpp
     src/semi_analytic_solver.cpp

@@ -2,6 +2,7 @@
 
 #include "rrsim/kinematics/backbone.hpp"
 #include "rrsim/kinematics/passage_choice.hpp"
+#include "rrsim/kinematics/pose_solver.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -298,6 +299,26 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   }
 }
 
+/// Without obstacles, meshes or passages the lean pose-only solver (pose_solver.hpp) answers first;
+/// true when it found a valid solution, which then fills `out` but the time.
+bool solve_pose_first(const Scene& scene, const IkOptions& options, IkResult& out) {
+  if (options.method != IkMethod::automatic || options.all || options.record_history || !pose_only(scene)) return false;
+  PoseWorkspace ws(scene.robot);
+  PoseSolution pose = solve_pose_scene(scene, ws);
+  if (!pose.solved) return false;
+  out.method = "pose-newton";
+  out.plan = "all joints on the goal pose rows";
+  out.iterations = pose.iterations;
+  out.candidates = pose.starts;
+  out.initial = scene.start ? *scene.start : Eigen::VectorXd::Zero(scene.robot.dof());
+  IkSolution& solution = out.solutions.emplace_back();
+  solution.q = std::move(pose.q);
+  solution.report = std::move(pose.report);
+  solution.branch = "pose-only, start " + std::to_string(pose.starts - 1);
+  solution.iterations = pose.iterations;
+  return true;
+}
+
 }  // namespace
 
 IkResult solve_ik(const Scene& scene, const IkOptions& options) {
@@ -315,6 +336,10 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
       out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
       return out;
     }
+  }
+  if (solve_pose_first(scene, options, out)) {
+    out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
+    return out;
   }
   const std::vector<Passage> chosen = choose_passages(scene);
   if (!scene.passages.empty() || chosen.empty()) {

@@ -27,3 +27,7 @@ rrsim_add_test(generated_rrcheck_tests
   SOURCES
     generated_rrcheck_test.cpp
   LIBS rrsim::import rrsim::export)
+rrsim_add_test(pose_solver_tests
+  SOURCES
+    pose_solver_test.cpp
+  LIBS rrsim::import)

@@ -55,7 +55,7 @@ struct IkResult {
   std::vector<IkSolution> solutions;  ///< valid, distinct, sorted by clearance (largest first)
   std::string plan;                   ///< which joints synthesise which constraint
   std::string passages;               ///< the passages chosen automatically, when the scene has none
-  std::string method;                 ///< "semi-analytic", "newton", "semi-analytic+newton"
+  std::string method;                 ///< "semi-analytic", "newton", "semi-analytic+newton", "pose-newton"
   int iterations = 0;                 ///< of the first candidate
   int candidates = 0;                 ///< candidates converged and tested
   double solve_us = 0.0;              ///< wall time of the solve alone
@@ -67,6 +67,8 @@ struct IkResult {
 
 /// Solves the scene's goal and passages from its start (zeros when it has none). Without
 /// declared passages, those of choose_passages() (passage_choice.hpp) are used and reported.
+/// Without obstacles, meshes or passages (method auto, not `all`), the pose-only solver
+/// (pose_solver.hpp) is tried first; the path above runs only when it finds no valid solution.
 IkResult solve_ik(const Scene& scene, const IkOptions& options = {});
 
 }  // namespace rrsim
