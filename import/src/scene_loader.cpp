@@ -13,6 +13,8 @@
 #include "scene_obstacles.hpp"
 #include "yaml_fields.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 namespace rrsim {
 namespace {
 
@@ -43,26 +45,72 @@ std::string printable(const std::string& message) {
   return out;
 }
 
+// Where each document of a stream starts, and where its root node is; nothing else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts, roots;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { node(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (roots.size() < starts.size()) roots.push_back(mark);
+  }
+};
+
+// The root node of each document of the stream, found without YAML::LoadAll: yaml-cpp 0.7's LoadAll never ends
+// (and fills the memory) on streams such as a lone ',' (jbeder/yaml-cpp#1040), where each
+// document it reads is empty and starts at the same token. Such a token is a syntax error here.
+std::vector<YAML::Mark> document_roots(const std::string& text, const fs::path& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts documents;
+  while (parser.HandleNextDocument(documents)) {
+    const std::size_t n = documents.starts.size();
+    if (n >= 2 && documents.starts[n - 1].pos == documents.starts[n - 2].pos) {
+      const YAML::Mark& at = documents.starts.back();
+      const std::size_t pos = static_cast<std::size_t>(std::max(at.pos, 0));
+      const std::string what = pos < text.size() ? "'" + printable(text.substr(pos, 1)) + "'" : "end of file";
+      throw InputError(file, at.line + 1, "", "YAML syntax error: unexpected " + what + " at column " +
+                                                  std::to_string(at.column + 1));
+    }
+  }
+  return documents.roots;
+}
+
 YAML::Node parse_document(std::string_view text, const fs::path& file) {
   if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
     const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
     throw InputError(file, static_cast<int>(line), "",
                      "not a text file (a NUL byte at offset " + std::to_string(nul) + "); expected YAML or JSON");
   }
-  std::vector<YAML::Node> documents;
+  const std::string stream(text);
+  std::vector<YAML::Mark> roots;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    roots = document_roots(stream, file);
+    if (roots.size() == 1) document = YAML::Load(stream);
   } catch (const YAML::Exception& error) {
     throw InputError(file, error.mark.is_null() ? 0 : error.mark.line + 1, "", "YAML syntax error: " + printable(error.msg));
   }
-  if (documents.empty() || (documents.size() == 1 && documents.front().IsNull())) {
+  if (roots.size() > 1) {
+    throw InputError(file, roots[1].line + 1, "", "expected one YAML document, found " + std::to_string(roots.size()));
+  }
+  if (roots.empty() || document.IsNull()) {
     throw InputError(file, 0, "", "the file is empty; expected a scene mapping starting with format: rrsim-scene/1");
   }
-  if (documents.size() > 1) {
-    throw InputError(file, detail::line_of(documents[1], 0), "",
-                     "expected one YAML document, found " + std::to_string(documents.size()));
-  }
-  return documents.front();
+  return document;
 }
 
 JointLimit read_limit_pair(const Field& field) {
