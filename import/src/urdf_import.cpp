@@ -11,6 +11,7 @@
 #include <cmath>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -149,6 +150,7 @@ class ChainReader {
   Chain read(const urdf::ModelInterface& model, std::optional<double> radius) {
     urdf::LinkConstSharedPtr link = model.getRoot();
     if (!link) fail_robot("no root link");
+    std::set<std::string> visited;
     Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
     double pending = 0.0;  // length of the current link collected so far
     bool fixed_after_last = false;
@@ -162,6 +164,11 @@ class ChainReader {
       }
       if (link->child_joints.empty()) break;
       const urdf::Joint& joint = *link->child_joints.front();
+      // urdfdom accepts a joint whose child is an ancestor (even its own parent): a loop.
+      if (!visited.insert(joint.name).second) {
+        fail("joint", joint.name, "closes a kinematic loop back to link '" + joint.child_link_name +
+                                      "'; rrsim needs a serial chain");
+      }
       if (joint.mimic) {
         fail("joint", joint.name, "mimics joint '" + joint.mimic->joint_name + "'; rrsim's joints are independent");
       }
@@ -199,6 +206,13 @@ class ChainReader {
       }
       link = model.getLink(joint.child_link_name);
       if (!link) fail("joint", joint.name, "child link '" + joint.child_link_name + "' does not exist");
+    }
+    // Every joint of the file is on the chain: a part hanging off a loop would be dropped unseen.
+    for (const auto& [name, joint] : model.joints_) {
+      if (visited.count(name) == 0) {
+        fail("joint", name, "is not on the chain from the root link '" + model.getRoot()->name +
+                                "' to its leaf '" + link->name + "' (a detached part or a kinematic loop)");
+      }
     }
     if (axes_.empty()) fail_robot("has no revolute joints; rrsim needs a serial chain of 3 to 64 of them");
     lengths_.push_back(fixed_after_last ? pending : tool_length_from_cylinder(*link));
@@ -340,6 +354,18 @@ Chain parse_urdf(std::string_view xml, const std::filesystem::path& file, std::o
   if (!model) {
     throw InputError(file, 0, "", "not a valid URDF" + (reasons.empty() ? std::string() : ": " + reasons));
   }
+  // A loop in the file is a cycle of shared_ptrs between urdfdom's links (child_links): cut
+  // them when done, or the model is never freed.
+  struct CutLinks {
+    urdf::ModelInterface& model;
+    ~CutLinks() {
+      for (auto& [name, link] : model.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+        link->parent_joint.reset();
+      }
+    }
+  } cut{*model};
   return ChainReader(xml, file).read(*model, radius);
 }
 
