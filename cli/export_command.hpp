@@ -1,6 +1,8 @@
 #pragma once
 /// @file
-/// `rrsim export SCENE --urdf FILE`: the scene's robot as URDF, for the usual ROS viewers.
+/// `rrsim export SCENE [--urdf FILE] [--gltf FILE] [--solutions FILE | --path FILE]`: the
+/// scene's robot as URDF for the usual ROS viewers, the whole scene as glTF 2.0 (.glb or .gltf)
+/// for any 3D viewer, at a solution's configuration or animated along a path.
 
 #include <CLI/CLI.hpp>
 

@@ -1,3 +1,4 @@
+find_package(assimp 5.2 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 rrsim_add_layer(export
   SOURCES
@@ -14,6 +15,9 @@ rrsim_add_layer(export
     src/render_scene.cpp
     src/render_convergence.cpp
     src/render_path.cpp
+    src/gltf_shapes.cpp
+    src/gltf_memory_io.cpp
+    src/gltf_export.cpp
   PUBLIC_DEPENDS rrsim::kinematics
-  PRIVATE_DEPENDS nlohmann_json::nlohmann_json yaml-cpp ${OpenCV_LIBS})
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json yaml-cpp ${OpenCV_LIBS} assimp::assimp)
 target_include_directories(rrsim_export SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

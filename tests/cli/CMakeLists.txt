@@ -63,3 +63,17 @@ add_test(NAME cli.mesh_testmodels
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_testmodels.py
                  --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 10 --all-files)
 set_tests_properties(cli.mesh_testmodels PROPERTIES TIMEOUT 300)
+
+# rrsim model on the desk mesh: the report, and the obstacle list it writes loaded into the desk
+# scene by rrsim check (issue 6).
+add_test(NAME cli.model_desk
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/model_desk_test.py
+                 --rrsim $<TARGET_FILE:rrsim> --mesh ${PROJECT_SOURCE_DIR}/../shared/meshes/desk.obj
+                 --scene ${PROJECT_SOURCE_DIR}/../shared/scenes/desk.yaml)
+
+# rrsim export --gltf at a solution (.glb) and along a path (.gltf + .bin), read back by rrsim's
+# mesh import; the refusals exit 2 with one line.
+add_test(NAME cli.export_gltf
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export_gltf_test.py
+                 --rrsim $<TARGET_FILE:rrsim> --probe $<TARGET_FILE:rrsim_mesh_probe>
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper14.yaml)

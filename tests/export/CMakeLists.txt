@@ -10,3 +10,9 @@ rrsim_add_test(export_render_tests
     render_scene_test.cpp
     render_path_test.cpp
   LIBS rrsim::export rrsim::import ${OpenCV_LIBS})
+
+find_package(assimp 5.2 REQUIRED)
+rrsim_add_test(gltf_export_tests
+  SOURCES
+    gltf_export_test.cpp
+  LIBS rrsim::export rrsim::import assimp::assimp)
