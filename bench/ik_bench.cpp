@@ -116,6 +116,7 @@ struct IkRun {
   int solutions = 0;
   int candidates = 0;
   std::string failure;
+  std::string method;  ///< IkResult::method: which path answered
 };
 
 IkRun run_ik(const rrsim::Scene& scene, const rrsim::IkOptions& options, rrsim::KinematicsWorkspace& ws,
@@ -138,6 +139,7 @@ IkRun run_ik(const rrsim::Scene& scene, const rrsim::IkOptions& options, rrsim::
   run.solutions = static_cast<int>(result.solutions.size());
   run.ok = !result.solutions.empty();
   run.failure = result.failure;
+  run.method = result.method;
   if (!run.ok && result.failure.empty()) anomalies.add(what + ": no solution and no failure reason");
   if (recheck) {
     // Outside the clock: every solution reported must pass the validity test again.
@@ -530,6 +532,7 @@ PoseNumbers pose_table(const Options& opt, Anomalies& anomalies) {
 #endif
   Tally rrsim_t, newton_t;
   std::map<std::string, int> reasons;
+  std::map<std::string, int> methods;  // which path of solve_ik answered
   int targets_self_colliding = 0;
   std::mt19937_64 rng(opt.seed ^ 0x9e3779b97f4a7c15ULL);
   rrsim::IkOptions options;
@@ -551,6 +554,7 @@ PoseNumbers pose_table(const Options& opt, Anomalies& anomalies) {
     const IkRun run = run_ik(scene, options, ws, anomalies, label, true);
     rrsim_t.add(run.ok, run.us, run.iterations);
     if (!run.ok) ++reasons[reason_class(run.failure)];
+    ++methods[run.ok ? run.method : "(no solution)"];
     baseline.equations.goal_position = goal.translation();
     baseline.equations.goal_rotation = goal.rotation();
     const NewtonRun newton = run_newton(baseline, zeros, plain_newton_options(), nullptr, anomalies, label);
@@ -569,6 +573,9 @@ PoseNumbers pose_table(const Options& opt, Anomalies& anomalies) {
   print_row("", "rrsim auto", rrsim_t, "valid: limits, no self-collision");
   print_row("", "rrsim Newton baseline from zeros", newton_t, "valid as for auto");
   numbers.rrsim_success = rrsim_t.success_percent();
+  std::printf("rrsim auto answered by:");
+  for (const auto& [method, count] : methods) std::printf(" %s %d;", method.c_str(), count);
+  std::printf("\n");
 #ifdef RRSIM_HAVE_KDL
   numbers.have_kdl = true;
   char notes[96];

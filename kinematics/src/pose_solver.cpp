@@ -1,7 +1,5 @@
 #include "rrsim/kinematics/pose_solver.hpp"
 
-#include "rrsim/kinematics/jacobian.hpp"
-
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -42,6 +40,73 @@ void clamp_to_limits(const Chain& chain, Eigen::VectorXd& q) {
   for (int i = 0; i < chain.dof(); ++i) q[i] = std::clamp(q[i], chain.limits[i].lower, chain.limits[i].upper);
 }
 
+/// Steps below this (radians) turn the joints' cosines and sines by the Taylor series below.
+constexpr double kSeriesStep = 0.75;
+
+/// Exact cosines and sines of ws.q.
+void set_cos_sin(int n, PoseWorkspace& ws) {
+  for (int i = 0; i < n; ++i) {
+    ws.cosines[i] = std::cos(ws.q[i]);
+    ws.sines[i] = std::sin(ws.q[i]);
+  }
+}
+
+/// Moves ws.q by ws.step into the limits and turns the cosines and sines by the step d actually
+/// taken: angle addition with cos d and sin d from their Taylor series to d^16 and d^15
+/// (truncation below 2e-17 for |d| <= kSeriesStep; about a tenth of the library's time), then
+/// renormalised so that round-off does not accumulate. Larger steps take the library's.
+void advance(const Chain& chain, PoseWorkspace& ws) {
+  constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800,
+                   s13 = 1.0 / 6227020800, s15 = -1.0 / 1307674368000;
+  constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800,
+                   c12 = 1.0 / 479001600, c14 = -1.0 / 87178291200, c16 = 1.0 / 20922789888000;
+  const int n = chain.dof();
+  auto& d = ws.turn;
+  for (int i = 0; i < n; ++i) {
+    const double before = ws.q[i];
+    ws.q[i] = std::clamp(before + ws.step[i], chain.limits[i].lower, chain.limits[i].upper);
+    d[i] = ws.q[i] - before;
+  }
+  const auto x2 = (d * d).eval();
+  const auto sd = (d * (1.0 + x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * (s11 + x2 * (s13 + x2 * s15))))))))
+                      .eval();
+  const auto cd =
+      (1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * (c8 + x2 * (c10 + x2 * (c12 + x2 * (c14 + x2 * c16)))))))).eval();
+  const auto c = (ws.cosines * cd - ws.sines * sd).eval();
+  const auto s = (ws.sines * cd + ws.cosines * sd).eval();
+  const auto norm = (1.5 - 0.5 * (c * c + s * s)).eval();
+  ws.cosines = c * norm;
+  ws.sines = s * norm;
+  if ((d.abs() > kSeriesStep).any()) {
+    for (int i = 0; i < n; ++i) {
+      if (std::abs(d[i]) <= kSeriesStep) continue;
+      ws.cosines[i] = std::cos(ws.q[i]);
+      ws.sines[i] = std::sin(ws.q[i]);
+    }
+  }
+}
+
+/// The recursion of forward_kinematics() (the reference, which pose_solver_test compares with)
+/// from the joints' cosines and sines, keeping only what the iteration needs: each joint's world
+/// axis and origin and the tool frame.
+void chain_frames(const Chain& chain, PoseWorkspace& ws, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
+  R = chain.base.linear();
+  p = chain.base.translation() + R.col(2) * chain.lengths[0];
+  for (int i = 0; i < chain.dof(); ++i) {
+    const int k = chain.axes[i] == JointAxis::x ? 0 : chain.axes[i] == JointAxis::y ? 1 : 2;
+    ws.axes.col(i) = R.col(k);
+    ws.origins.col(i) = p;
+    // With (k, a, b) cyclic, Rot(e_k, q) sends e_a to c e_a + s e_b and e_b to -s e_a + c e_b.
+    const int a = (k + 1) % 3;
+    const int b = (k + 2) % 3;
+    const Eigen::Vector3d ca = R.col(a);
+    const Eigen::Vector3d cb = R.col(b);
+    R.col(a) = ca * ws.cosines[i] + cb * ws.sines[i];
+    R.col(b) = cb * ws.cosines[i] - ca * ws.sines[i];
+    p += R.col(2) * chain.lengths[i + 1];
+  }
+}
+
 /// The iteration on `Rows` rows (3: position only, 6: pose); fills `result` but its q.
 template <int Rows>
 void iterate(const Chain& chain, const Goal& goal, const SolverSettings& settings, PoseWorkspace& ws,
@@ -56,14 +121,17 @@ void iterate(const Chain& chain, const Goal& goal, const SolverSettings& setting
   int reference_iteration = 0;
   Vector e;
   Square A;
+  A.setZero();
+  Eigen::Matrix3d R;
+  Eigen::Vector3d tip;
+  set_cos_sin(n, ws);
   for (int iteration = 0;; ++iteration) {
-    forward_kinematics(chain, ws.kinematics, ws.q);
-    const Eigen::Isometry3d& tool = ws.kinematics.tool;
-    e.template head<3>() = goal.position - tool.translation();
+    chain_frames(chain, ws, R, tip);
+    e.template head<3>() = goal.position - tip;
     const double position_error = e.template head<3>().norm();
     double angle = 0.0;
     if constexpr (Rows == 6) {
-      e.template tail<3>() = weight * rotation_log(*goal.rotation * tool.linear().transpose(), angle);
+      e.template tail<3>() = weight * rotation_log(*goal.rotation * R.transpose(), angle);
     }
     result.iterations = iteration;
     result.position_residual = position_error;
@@ -84,13 +152,22 @@ void iterate(const Chain& chain, const Goal& goal, const SolverSettings& setting
       result.status = SolveStatus::max_iterations;
       return;
     }
-    tool_jacobian(chain, ws.kinematics, ws.jacobian);
-    if constexpr (Rows == 6) ws.jacobian.template bottomRows<3>() *= weight;
-    // J J^T as a sum of fixed-size outer products of the columns.
-    A.setZero();
+    // The tool Jacobian's columns [w x (tip - o); weight w] (jacobian.hpp), stored as the rows
+    // of J^T so that each entry of J J^T is one contiguous dot product.
+    auto& Jt = ws.jacobian_transpose;
     for (int i = 0; i < n; ++i) {
-      const Vector c = ws.jacobian.col(i).template head<Rows>();
-      A.noalias() += c * c.transpose();
+      const Eigen::Vector3d v = ws.axes.col(i).cross(tip - ws.origins.col(i));
+      Jt(i, 0) = v.x();
+      Jt(i, 1) = v.y();
+      Jt(i, 2) = v.z();
+      if constexpr (Rows == 6) {
+        Jt(i, 3) = weight * ws.axes(0, i);
+        Jt(i, 4) = weight * ws.axes(1, i);
+        Jt(i, 5) = weight * ws.axes(2, i);
+      }
+    }
+    for (int r = 0; r < Rows; ++r) {
+      for (int c = 0; c <= r; ++c) A(r, c) = Jt.col(r).dot(Jt.col(c));
     }
     A.diagonal().array() += options.damping * error * error + options.bias;
     const Eigen::LLT<Square, Eigen::Lower> factor(A);
@@ -99,11 +176,10 @@ void iterate(const Chain& chain, const Goal& goal, const SolverSettings& setting
       return;
     }
     const Vector y = factor.solve(e);
-    ws.step.noalias() = ws.jacobian.template topRows<Rows>().transpose() * y;
+    ws.step.noalias() = Jt.template leftCols<Rows>() * y;
     const double largest = ws.step.cwiseAbs().maxCoeff();
     if (largest > options.max_step) ws.step *= options.max_step / largest;
-    ws.q += ws.step;
-    clamp_to_limits(chain, ws.q);
+    advance(chain, ws);
   }
 }
 
@@ -117,7 +193,15 @@ std::string format_errors(double position, double angle) {
 }  // namespace
 
 PoseWorkspace::PoseWorkspace(const Chain& chain)
-    : kinematics(chain), jacobian(6, chain.dof()), q(chain.dof()), step(chain.dof()) {
+    : kinematics(chain),
+      jacobian_transpose(chain.dof(), 6),
+      axes(3, chain.dof()),
+      origins(3, chain.dof()),
+      cosines(chain.dof()),
+      sines(chain.dof()),
+      turn(chain.dof()),
+      q(chain.dof()),
+      step(chain.dof()) {
   if (chain.dof() > 64) throw std::invalid_argument("PoseWorkspace: the chain has more than 64 joints");
 }
 
@@ -128,7 +212,7 @@ SolveResult solve_pose(const Chain& chain, const Goal& goal, const SolverSetting
     throw std::invalid_argument("solve_pose: q0 has " + std::to_string(q0.size()) + " values, chain has " +
                                 std::to_string(n) + " joints");
   }
-  if (ws.q.size() != n || ws.jacobian.cols() != n) {
+  if (ws.q.size() != n || ws.jacobian_transpose.rows() != n) {
     throw std::invalid_argument("solve_pose: workspace was sized for " + std::to_string(ws.q.size()) +
                                 " joints, chain has " + std::to_string(n));
   }

@@ -241,6 +241,26 @@ TEST(PoseSolver, SolveIkAnswersPoseOnlyScenesWithIt) {
   EXPECT_NE(solve_ik(paper14).method, "pose-newton");
 }
 
+TEST(PoseSolver, ItsKinematicsAgreeWithForwardKinematics) {
+  // The iteration turns each joint's cosine and sine by the step taken and runs its own frame
+  // recursion; the errors it reports after k iterations are those of forward_kinematics at its q.
+  const Chain chain = testing::load_sample("paper14").robot;
+  Scene scene = pose_scene(chain);
+  std::mt19937_64 rng(77);
+  PoseWorkspace ws(chain);
+  for (int k = 0; k < 60; ++k) {
+    random_reachable_goal(rng, scene, true);
+    PoseOptions options;
+    options.max_iterations = k % 12;
+    options.max_step = k % 2 == 0 ? 0.6 : 2.0;  // also steps beyond the series' range
+    const Eigen::VectorXd q0 = random_configuration(rng, chain);
+    const SolveResult r = solve_pose(chain, *scene.goal, scene.solver, ws, q0, options);
+    const Eigen::Isometry3d tool = tool_pose(chain, r.q);
+    EXPECT_NEAR(r.position_residual, (tool.translation() - scene.goal->position).norm(), 1e-12) << k;
+    EXPECT_NEAR(r.orientation_residual, rotation_angle_between(*scene.goal->rotation, tool.linear()), 1e-11) << k;
+  }
+}
+
 TEST(PoseSolver, RejectsMismatchedSizes) {
   const Chain chain = testing::load_sample("paper14").robot;
   PoseWorkspace ws(chain);
