@@ -3,6 +3,7 @@
 
 #include "check_command.hpp"
 #include "export_command.hpp"
+#include "model_command.hpp"
 #include "plan_command.hpp"
 #include "render_command.hpp"
 #include "solve_command.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   rrsim::cli::add_render_command(app, exit_code);
   rrsim::cli::add_export_command(app, exit_code);
   rrsim::cli::add_plan_command(app, exit_code);
+  rrsim::cli::add_model_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& done) {

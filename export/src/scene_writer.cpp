@@ -266,6 +266,15 @@ std::string scene_to_yaml(const Scene& scene, const std::filesystem::path& folde
   return std::string(out.c_str()) + "\n";
 }
 
+std::string obstacles_to_yaml(const std::vector<NamedObstacle>& obstacles) {
+  YAML::Emitter out;
+  out << YAML::BeginMap << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const NamedObstacle& obstacle : obstacles) emit_obstacle(out, obstacle);
+  out << YAML::EndSeq << YAML::EndMap;
+  if (!out.good()) throw std::logic_error("obstacles_to_yaml: YAML emitter error: " + out.GetLastError());
+  return std::string(out.c_str()) + "\n";
+}
+
 void write_scene(const std::filesystem::path& file, const Scene& scene) {
   write_file_atomically(file, scene_to_yaml(scene, file.parent_path()));
 }

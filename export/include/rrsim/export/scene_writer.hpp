@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rrsim {
 
@@ -18,6 +19,10 @@ namespace rrsim {
 /// as given otherwise. A wall with one opening at its centre is written as `type: hole` or
 /// `type: gap`, any other wall as `type: wall` with its `openings` list; `up` is the wall's v.
 std::string scene_to_yaml(const Scene& scene, const std::filesystem::path& folder = {});
+
+/// YAML text of an obstacle list alone: `obstacles:` and its items written as in a scene (the
+/// same short forms), to be pasted into a scene (rrsim model).
+std::string obstacles_to_yaml(const std::vector<NamedObstacle>& obstacles);
 
 /// Writes `scene` to `file` atomically (mesh paths relative to the file's folder).
 /// Throws std::runtime_error naming the file when it cannot be written.

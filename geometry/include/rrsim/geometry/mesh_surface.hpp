@@ -28,6 +28,9 @@ class MeshSurface {
   /// Distance from p to the nearest point of any triangle; 0 inside a closed mesh.
   double distance(const Vec3& p_W) const;
 
+  /// Distance from p to the nearest point of any triangle, inside or outside (unsigned).
+  double surface_distance(const Vec3& p_W) const;
+
   /// Distance from a segment to the nearest triangle; 0 when it touches or crosses a
   /// triangle or lies inside a closed mesh. Exact up to floating point rounding.
   double distance(const Segment& s_W) const;

@@ -1,0 +1,212 @@
+#include "model_command.hpp"
+
+#include "output_file.hpp"
+
+#include "rrsim/export/scene_writer.hpp"
+#include "rrsim/geometry/mesh_model.hpp"
+#include "rrsim/import/input_error.hpp"
+#include "rrsim/import/mesh_import.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+#include <vector>
+
+namespace rrsim::cli {
+namespace {
+
+struct ObjectModel {
+  std::string name;
+  std::size_t triangles = 0;
+  MeshModel model;
+  std::vector<std::string> primitive_names;
+};
+
+/// A readable obstacle name stem: letters, digits and underscores of the object's name.
+std::string stem_of(const std::string& name, std::size_t index) {
+  std::string stem;
+  for (const char c : name) stem += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (stem.empty()) stem = "object" + std::to_string(index + 1);
+  return stem;
+}
+
+std::string mm(double metres) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(std::abs(metres) < 0.01 ? 3 : 1) << metres * 1000.0;
+  return text.str();
+}
+
+std::string mm(const Vec3& p) { return "(" + mm(p.x()) + ", " + mm(p.y()) + ", " + mm(p.z()) + ")"; }
+
+std::string direction(const Vec3& d) {
+  std::ostringstream text;
+  text << std::setprecision(4) << "(" << (std::abs(d.x()) < 5e-5 ? 0.0 : d.x()) << ", "
+       << (std::abs(d.y()) < 5e-5 ? 0.0 : d.y()) << ", " << (std::abs(d.z()) < 5e-5 ? 0.0 : d.z()) << ")";
+  return text.str();
+}
+
+std::string describe(const Obstacle& shape) {
+  std::ostringstream text;
+  if (const auto* ball = std::get_if<Ball>(&shape)) {
+    text << "ball radius " << mm(ball->radius) << " mm at " << mm(ball->center) << " mm";
+  } else if (const auto* pillar = std::get_if<Pillar>(&shape)) {
+    text << "pillar radius " << mm(pillar->radius) << " mm, axis " << mm(pillar->length.value_or(0.0))
+         << " mm along " << direction(pillar->direction) << " through " << mm(pillar->point) << " mm";
+  } else {
+    const Wall& wall = std::get<Wall>(shape);
+    text << "wall " << mm(wall.size.x()) << " x " << mm(wall.size.y()) << " mm, " << mm(wall.thickness)
+         << " mm thick, centre " << mm(wall.center) << " mm, normal " << direction(wall.normal) << ", up "
+         << direction(wall.v);
+    for (const Opening& o : wall.openings) {
+      // Thick for any link: steeper than 45 degrees impossible even for a link of no radius.
+      const char* kind = is_thick(wall, o, 0.0) ? "thick" : "thin for a thin link";
+      if (o.type == OpeningType::hole) {
+        text << "; hole radius " << mm(o.half_width) << " mm at (u, v) = (" << mm(o.at.x()) << ", " << mm(o.at.y())
+             << ") mm (" << kind << ")";
+      } else {
+        text << "; gap " << mm(2.0 * o.half_width) << " mm wide at u = " << mm(o.at.x()) << " mm (" << kind << ")";
+      }
+    }
+  }
+  return text.str();
+}
+
+nlohmann::json shape_json(const Obstacle& shape) {
+  auto vec = [](const auto& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+    return a;
+  };
+  if (const auto* ball = std::get_if<Ball>(&shape)) {
+    return {{"type", "ball"}, {"center", vec(ball->center)}, {"radius", ball->radius}};
+  }
+  if (const auto* pillar = std::get_if<Pillar>(&shape)) {
+    return {{"type", "pillar"}, {"point", vec(pillar->point)}, {"direction", vec(pillar->direction)},
+            {"radius", pillar->radius}, {"length", pillar->length.value_or(0.0)}};
+  }
+  const Wall& wall = std::get<Wall>(shape);
+  nlohmann::json openings = nlohmann::json::array();
+  for (const Opening& o : wall.openings) {
+    if (o.type == OpeningType::hole) {
+      openings.push_back({{"type", "hole"}, {"at", vec(o.at)}, {"radius", o.half_width}, {"thick", is_thick(wall, o, 0.0)}});
+    } else {
+      openings.push_back({{"type", "gap"}, {"at", o.at.x()}, {"width", 2.0 * o.half_width}, {"thick", is_thick(wall, o, 0.0)}});
+    }
+  }
+  return {{"type", "wall"}, {"center", vec(wall.center)}, {"normal", vec(wall.normal)}, {"up", vec(wall.v)},
+          {"thickness", wall.thickness}, {"size", vec(wall.size)}, {"openings", openings}};
+}
+
+void print_text(const ModelOptions& options, const std::vector<ObjectModel>& objects,
+                const std::vector<std::string>& warnings, double seconds) {
+  std::size_t triangles = 0;
+  std::size_t primitives = 0;
+  for (const ObjectModel& o : objects) {
+    triangles += o.triangles;
+    primitives += o.model.primitives.size();
+  }
+  std::cout << options.mesh << ": " << objects.size() << " object" << (objects.size() == 1 ? "" : "s") << ", "
+            << triangles << " triangles, " << primitives << " primitives in " << std::fixed << std::setprecision(1)
+            << seconds * 1000.0 << " ms\n";
+  for (const std::string& w : warnings) std::cout << "  warning: " << w << "\n";
+  for (const ObjectModel& o : objects) {
+    std::cout << o.name << " (" << o.triangles << " triangles): " << o.model.primitives.size() << " primitive"
+              << (o.model.primitives.size() == 1 ? "" : "s") << ", coverage " << std::setprecision(3)
+              << 100.0 * o.model.coverage << "% (worst " << mm(o.model.worst_outside) << " mm outside), gap "
+              << mm(o.model.hausdorff_gap) << " mm, " << std::setprecision(1) << o.model.seconds * 1000.0 << " ms\n";
+    for (std::size_t k = 0; k < o.model.primitives.size(); ++k) {
+      const ModeledPrimitive& p = o.model.primitives[k];
+      std::cout << "  " << o.primitive_names[k] << " [" << p.role << "]: " << describe(p.shape) << "\n";
+    }
+    for (const std::string& w : o.model.warnings) std::cout << "  warning: " << w << "\n";
+  }
+  if (!options.out.empty()) std::cout << "wrote " << options.out << " (" << primitives << " obstacles)\n";
+}
+
+void print_json(const ModelOptions& options, const std::vector<ObjectModel>& objects,
+                const std::vector<std::string>& warnings, double seconds) {
+  nlohmann::json report = {{"mesh", options.mesh}, {"scale", options.scale}, {"seconds", seconds},
+                           {"warnings", warnings}, {"objects", nlohmann::json::array()}};
+  if (!options.out.empty()) report["out"] = options.out;
+  for (const ObjectModel& o : objects) {
+    nlohmann::json primitives = nlohmann::json::array();
+    for (std::size_t k = 0; k < o.model.primitives.size(); ++k) {
+      nlohmann::json p = shape_json(o.model.primitives[k].shape);
+      p["name"] = o.primitive_names[k];
+      p["role"] = o.model.primitives[k].role;
+      primitives.push_back(p);
+    }
+    report["objects"].push_back({{"name", o.name},
+                                 {"triangles", o.triangles},
+                                 {"primitives", primitives},
+                                 {"coverage", o.model.coverage},
+                                 {"worst_outside", o.model.worst_outside},
+                                 {"hausdorff_gap", o.model.hausdorff_gap},
+                                 {"seconds", o.model.seconds},
+                                 {"warnings", o.model.warnings}});
+  }
+  std::cout << report.dump(2) << "\n";
+}
+
+}  // namespace
+
+int run_model(const ModelOptions& options) {
+  if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
+    throw InputError(options.mesh, 0, "--scale", "expected a positive finite number, got " + std::to_string(options.scale));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  MeshImportOptions import_options;
+  import_options.scale = options.scale;
+  const ImportedMesh imported = import_mesh(options.mesh, import_options);
+  std::vector<ObjectModel> objects;
+  std::vector<NamedObstacle> obstacles;
+  std::set<std::string> used;
+  for (std::size_t i = 0; i < imported.objects.size(); ++i) {
+    const MeshObject& object = imported.objects[i];
+    ObjectModel result;
+    result.name = object.name.empty() ? "object" + std::to_string(i + 1) : object.name;
+    result.triangles = object.mesh.triangles.size();
+    try {
+      result.model = model_mesh(object.mesh);
+    } catch (const std::invalid_argument& error) {
+      throw InputError(options.mesh, 0, "objects[" + std::to_string(i) + "]", error.what());
+    }
+    std::string stem = stem_of(object.name, i);
+    while (used.count(stem + "_1") > 0) stem += "_";
+    for (std::size_t k = 0; k < result.model.primitives.size(); ++k) {
+      const std::string name = stem + "_" + std::to_string(k + 1);
+      used.insert(name);
+      result.primitive_names.push_back(name);
+      obstacles.push_back({name, result.model.primitives[k].shape});
+    }
+    objects.push_back(std::move(result));
+  }
+  if (!options.out.empty()) write_output(options.out, obstacles_to_yaml(obstacles));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.json) {
+    print_json(options, objects, imported.warnings, seconds);
+  } else {
+    print_text(options, objects, imported.warnings, seconds);
+  }
+  return 0;
+}
+
+void add_model_command(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<ModelOptions>();
+  CLI::App* command = app.add_subcommand("model", "Model the objects of a mesh file as walls, pillars and balls");
+  command->add_option("mesh", options->mesh, "mesh file (STL, OBJ, PLY, OFF, glTF, ...)")->required();
+  command->add_option("--scale", options->scale, "file units to metres (0.001 for millimetres)");
+  command->add_option("--out", options->out, "write the primitives as an rrsim-scene/1 obstacle list (YAML)");
+  command->add_flag("--json", options->json, "print a JSON report instead of text");
+  command->callback([options, &exit_code] { exit_code = run_model(*options); });
+}
+
+}  // namespace rrsim::cli

@@ -1,0 +1,181 @@
+// How well a model fits its mesh: coverage (mesh points within the tolerance of the union of
+// the primitives, by their exact signed distances) and the gap (one-sided Hausdorff distance
+// from the model's surface to the mesh, through the mesh's AABB tree).
+
+#include "mesh_model_parts.hpp"
+
+#include "rrsim/geometry/clearance.hpp"
+#include "rrsim/geometry/mesh_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <variant>
+
+namespace rrsim::mesh_model {
+namespace {
+
+constexpr double kSampleSpacing = 1e-3;  // metres between mesh samples on a triangle...
+constexpr int kMaxDivisions = 16;        // ...up to this many divisions of its longest edge
+
+/// Smallest signed distance from p to the union, stopping once within `enough`.
+double union_distance(const Vec3& p, const std::vector<ModeledPrimitive>& primitives, double enough) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const ModeledPrimitive& primitive : primitives) {
+    best = std::min(best, signed_distance(p, primitive.shape));
+    if (best <= enough) break;
+  }
+  return best;
+}
+
+/// Calls f on every sample point of the triangle: a barycentric grid fine enough for the spacing
+/// (the vertices included) and the centroid.
+template <typename F>
+void for_triangle_samples(const Vec3& a, const Vec3& b, const Vec3& c, F&& f) {
+  const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+  const int k = std::clamp(static_cast<int>(std::ceil(longest / kSampleSpacing)), 1, kMaxDivisions);
+  for (int i = 0; i <= k; ++i) {
+    for (int j = 0; i + j <= k; ++j) {
+      const double s = static_cast<double>(i) / k;
+      const double t = static_cast<double>(j) / k;
+      f(a + s * (b - a) + t * (c - a));
+    }
+  }
+  f((a + b + c) / 3.0);
+}
+
+/// Points on the surface of a primitive (some may lie inside openings or other primitives:
+/// the caller keeps those on the union's boundary).
+std::vector<Vec3> surface_samples(const Obstacle& shape) {
+  constexpr double pi = std::numbers::pi;
+  std::vector<Vec3> out;
+  auto sphere_points = [&](const Vec3& c, double r, int n, const Vec3& pole, bool half) {
+    // Fibonacci points, optionally on the half towards `pole`.
+    const Vec3 e1 = pole.unitOrthogonal();
+    const Vec3 e2 = pole.cross(e1);
+    const double golden = pi * (3.0 - std::sqrt(5.0));
+    for (int i = 0; i < n; ++i) {
+      const double z = half ? 1.0 - (i + 0.5) / n : 1.0 - 2.0 * (i + 0.5) / n;
+      const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+      const double phi = golden * i;
+      out.push_back(c + r * (z * pole + rho * std::cos(phi) * e1 + rho * std::sin(phi) * e2));
+    }
+    out.push_back(c + r * pole);
+  };
+  if (const auto* ball = std::get_if<Ball>(&shape)) {
+    sphere_points(ball->center, ball->radius, 200, Vec3::UnitZ(), false);
+    out.push_back(ball->center - ball->radius * Vec3::UnitZ());
+  } else if (const auto* pillar = std::get_if<Pillar>(&shape)) {
+    const double half = 0.5 * pillar->length.value_or(0.0);
+    const Vec3& d = pillar->direction;
+    const Vec3 e1 = d.unitOrthogonal();
+    const Vec3 e2 = d.cross(e1);
+    for (int i = 0; i <= 8; ++i) {
+      const Vec3 c = pillar->point + (-half + 2.0 * half * i / 8.0) * d;
+      for (int j = 0; j < 16; ++j) {
+        const double phi = 2.0 * pi * j / 16.0;
+        out.push_back(c + pillar->radius * (std::cos(phi) * e1 + std::sin(phi) * e2));
+      }
+    }
+    sphere_points(pillar->point + half * d, pillar->radius, 60, d, true);
+    sphere_points(pillar->point - half * d, pillar->radius, 60, -d, true);
+  } else {
+    const Wall& wall = std::get<Wall>(shape);
+    const double hw = 0.5 * wall.size.x();
+    const double hh = 0.5 * wall.size.y();
+    const double ht = 0.5 * wall.thickness;
+    auto at = [&](double u, double v, double s) { return Vec3(wall.center + u * wall.u + v * wall.v + s * wall.normal); };
+    constexpr int n = 12;
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j <= n; ++j) {
+        const double a = -1.0 + 2.0 * i / n;
+        const double b = -1.0 + 2.0 * j / n;
+        for (const double sign : {-1.0, 1.0}) {
+          out.push_back(at(a * hw, b * hh, sign * ht));  // the two faces
+          out.push_back(at(sign * hw, a * hh, b * ht));  // the sides across u
+          out.push_back(at(a * hw, sign * hh, b * ht));  // the sides across v
+        }
+      }
+    }
+    for (const Opening& o : wall.openings) {
+      for (int i = 0; i <= 4; ++i) {
+        const double s = -ht + wall.thickness * i / 4.0;
+        if (o.type == OpeningType::hole) {
+          for (int j = 0; j < 24; ++j) {
+            const double phi = 2.0 * pi * j / 24.0;
+            out.push_back(at(o.at.x() + o.half_width * std::cos(phi), o.at.y() + o.half_width * std::sin(phi), s));
+          }
+        } else {
+          for (int j = 0; j <= n; ++j) {
+            const double v = -hh + wall.size.y() * j / n;
+            out.push_back(at(o.at.x() - o.half_width, v, s));
+            out.push_back(at(o.at.x() + o.half_width, v, s));
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+bool covers_vertices(const TriangleMesh& mesh, const std::vector<ModeledPrimitive>& primitives, double tolerance) {
+  for (const Vec3& p : mesh.vertices) {
+    if (union_distance(p, primitives, tolerance) > tolerance) return false;
+  }
+  for (const auto& t : mesh.triangles) {
+    const Vec3& a = mesh.vertices[t[0]];
+    const Vec3& b = mesh.vertices[t[1]];
+    const Vec3& c = mesh.vertices[t[2]];
+    for (const Vec3& p : {Vec3(0.5 * (a + b)), Vec3(0.5 * (b + c)), Vec3(0.5 * (c + a)), Vec3((a + b + c) / 3.0)}) {
+      if (union_distance(p, primitives, tolerance) > tolerance) return false;
+    }
+  }
+  return true;
+}
+
+void measure_model(const TriangleMesh& mesh, const MeshModelOptions& options, MeshModel& model) {
+  const double tolerance = options.coverage_tolerance;
+  std::size_t samples = 0;
+  std::size_t covered = 0;
+  double worst = 0.0;
+  auto check = [&](const Vec3& p) {
+    ++samples;
+    const double d = union_distance(p, model.primitives, tolerance);
+    if (d <= tolerance) {
+      ++covered;
+    } else {
+      worst = std::max(worst, d);
+    }
+  };
+  for (const Vec3& p : mesh.vertices) check(p);
+  for (const auto& t : mesh.triangles) {
+    // Vertices are checked once above; the grid's corners again here cost little.
+    for_triangle_samples(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], check);
+  }
+  model.coverage = samples > 0 ? static_cast<double>(covered) / static_cast<double>(samples) : 0.0;
+  model.worst_outside = worst;
+
+  // The gap: points of the union's boundary (on one primitive's surface and not strictly inside
+  // another), their distance to the mesh, 0 inside a closed mesh.
+  const MeshSurface surface(mesh);
+  double gap = 0.0;
+  for (std::size_t i = 0; i < model.primitives.size(); ++i) {
+    for (const Vec3& p : surface_samples(model.primitives[i].shape)) {
+      const double own = signed_distance(p, model.primitives[i].shape);
+      if (std::abs(own) > 1e-9) continue;  // in an opening: not on this solid's surface
+      bool hidden = false;
+      for (std::size_t j = 0; j < model.primitives.size() && !hidden; ++j) {
+        hidden = j != i && signed_distance(p, model.primitives[j].shape) < -1e-9;
+      }
+      if (hidden) continue;
+      const double d = surface.surface_distance(p);
+      if (d > gap && !surface.contains(p)) gap = d;
+    }
+  }
+  model.hausdorff_gap = gap;
+}
+
+}  // namespace rrsim::mesh_model
