@@ -209,6 +209,18 @@ TEST_F(MeshImportTest, ColladaYUpBecomesZUp) {
   EXPECT_GT(signed_volume(m.objects[0].mesh), 0.0);
 }
 
+// assimp applies a Collada file's own <unit>: its coordinates arrive in metres, and the scene's
+// scale comes on top.
+TEST_F(MeshImportTest, ColladaUnitIsApplied) {
+  std::string text = test::collada({{"box", test::unit_cube()}}, "Z_UP");
+  text.replace(text.find("meter=\"1\""), 9, "meter=\"0.01\"");
+  MeshImportOptions options;
+  options.scale = 2.0;
+  const ImportedMesh m = import_mesh(write("centimetres.dae", text), options);
+  ASSERT_EQ(m.objects.size(), 1u);
+  expect_same_vertices(m.objects[0].mesh, test::unit_cube(), Eigen::Affine3d(Eigen::Scaling(0.02)), 1e-9);
+}
+
 TEST_F(MeshImportTest, SharedDeskHasFourObjectsInItsBox) {
   MeshImportOptions options;
   options.scale = 0.001;
@@ -318,6 +330,17 @@ TEST_F(MeshImportTest, BinaryStlOverTheCapIsRefusedFromItsHeader) {
   options.max_triangles = 5;
   const std::string what = refusal(write("cube.stl", test::stl_binary(test::unit_cube())), options);
   EXPECT_NE(what.find("declares 12 triangles"), std::string::npos) << what;
+}
+
+// A file larger than the byte budget of the cap is refused from its size alone (a sparse file
+// of 100 MiB: no disk is used and nothing is read).
+TEST_F(MeshImportTest, FileOverTheByteBudgetIsRefusedUnread) {
+  const fs::path file = write("big.obj", "v 0 0 0\n");
+  fs::resize_file(file, 100u << 20);
+  MeshImportOptions options;
+  options.max_triangles = 1000;
+  const std::string what = refusal(file, options);
+  EXPECT_NE(what.find("exceeds the budget"), std::string::npos) << what;
 }
 
 TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
