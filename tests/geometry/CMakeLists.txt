@@ -20,9 +20,3 @@ rrsim_add_test(mesh_repair_tests
   SOURCES
     mesh_repair_test.cpp
   LIBS rrsim::geometry)
-
-# Repair and orientation of triangle soups (CGAL PMP), as mesh import uses it.
-rrsim_add_test(mesh_repair_tests
-  SOURCES
-    mesh_repair_test.cpp
-  LIBS rrsim::geometry)
