@@ -63,6 +63,12 @@ add_test(NAME cli.mesh_testmodels
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_testmodels.py
                  --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 10 --all-files)
 set_tests_properties(cli.mesh_testmodels PROPERTIES TIMEOUT 300)
+# The same files with every imported object modeled (model_mesh); a few models take tens of
+# seconds on two loaded cores, so each file has 120 s and the test is labelled slow.
+add_test(NAME cli.mesh_testmodels_model
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_testmodels.py
+                 --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 120 --model)
+set_tests_properties(cli.mesh_testmodels_model PROPERTIES TIMEOUT 1200 LABELS slow)
 
 # rrsim model on the desk mesh: the report, and the obstacle list it writes loaded into the desk
 # scene by rrsim check (issue 6).

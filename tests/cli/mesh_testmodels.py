@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Feeds every file of a folder (Debian's assimp-testmodels) to rrsim_mesh_probe, in parallel,
-each with a time limit. Fails on a crash (signal), a hang, an exit status other than 0
+"""Feeds every file of a folder (Debian's assimp-testmodels) to rrsim_mesh_probe (with --model,
+also modeling every object), in parallel, each with a time limit. Fails on a crash (signal), a hang, an exit status other than 0
 (imported) or 2 (refused), or a refusal that is not one line. Prints the counts."""
 
 import argparse
@@ -17,9 +17,9 @@ SKIP = {".png", ".jpg", ".jpeg", ".bmp", ".tga", ".dds", ".gif", ".tif", ".tiff"
         ".wav", ".mp3", ".ogg", ".csv", ".log", ".zip", ".exe", ".lib"}
 
 
-def probe(probe_exe, path, timeout):
+def probe(probe_exe, path, timeout, model):
     try:
-        run = subprocess.run([probe_exe, path], capture_output=True, timeout=timeout)
+        run = subprocess.run([probe_exe] + (["--model"] if model else []) + [path], capture_output=True, timeout=timeout)
     except subprocess.TimeoutExpired:
         return path, "hang", f"no answer within {timeout} s"
     err = run.stderr.decode("utf-8", "replace").strip()
@@ -45,6 +45,7 @@ def main():
     parser.add_argument("--timeout", type=float, default=10.0)
     parser.add_argument("--jobs", type=int, default=max(2, os.cpu_count() or 2))
     parser.add_argument("--all-files", action="store_true", help="feed the skipped non-model files too")
+    parser.add_argument("--model", action="store_true", help="model every imported object too (model_mesh)")
     parser.add_argument("--verbose", action="store_true")
     args = parser.parse_args()
 
@@ -61,7 +62,7 @@ def main():
     counts = {}
     failures = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for path, outcome, detail in pool.map(lambda f: probe(args.probe, f, args.timeout), files):
+        for path, outcome, detail in pool.map(lambda f: probe(args.probe, f, args.timeout, args.model), files):
             counts[outcome] = counts.get(outcome, 0) + 1
             if outcome not in ("imported", "refused"):
                 failures.append(f"{outcome}: {path}: {detail}")
