@@ -6,6 +6,8 @@
 
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
+#include <assimp/commonMetaData.h>
+#include <assimp/metadata.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -37,15 +39,19 @@ Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
   return a;
 }
 
-// assimp hands Collada (its <up_axis> converted) and glTF 2.0 (y up by its specification) over
-// with y up; rrsim's world has z up, so y becomes z and z becomes -y. Other formats carry no
-// up axis and are taken as stored (CAD files are z up).
-Eigen::Affine3d up_axis_correction(const fs::path& file) {
+// assimp hands Collada (its <up_axis> converted) and glTF (y up by its specification) over with
+// y up; rrsim's world has z up, so y becomes z and z becomes -y. Other formats carry no up axis
+// and are taken as stored (CAD files are z up). The importer that read the file says which it
+// was (the extension when it does not say).
+Eigen::Affine3d up_axis_correction(const aiScene& scene, const fs::path& file) {
+  std::string format;
+  aiString source;
+  if (scene.mMetaData != nullptr && scene.mMetaData->Get(AI_METADATA_SOURCE_FORMAT, source)) format = source.C_Str();
   const std::string ext = lower_extension(file);
+  const bool y_up = format.empty() ? (ext == ".dae" || ext == ".zae" || ext == ".gltf" || ext == ".glb")
+                                   : (format.rfind("Collada", 0) == 0 || format.rfind("glTF", 0) == 0);
   Eigen::Affine3d r = Eigen::Affine3d::Identity();
-  if (ext == ".dae" || ext == ".zae" || ext == ".gltf" || ext == ".glb") {
-    r.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-  }
+  if (y_up) r.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   return r;
 }
 
@@ -182,7 +188,7 @@ ImportedMesh import_mesh(const fs::path& file, const MeshImportOptions& options)
   if (triangles > options.max_triangles)
     refuse(file, std::to_string(triangles) + " triangles, more than the cap of " + std::to_string(options.max_triangles));
 
-  const Eigen::Affine3d X_WF = options.pose * Eigen::Scaling(options.scale) * up_axis_correction(file);
+  const Eigen::Affine3d X_WF = options.pose * Eigen::Scaling(options.scale) * up_axis_correction(*scene, file);
   ImportedMesh result;
   std::set<std::string> used;
   for (std::size_t k = 0; k < nodes.size(); ++k) {
