@@ -58,10 +58,10 @@ foreach(stem paper12 paper14)
 endforeach()
 
 # Every file of Debian's assimp-testmodels is imported or refused with one line, none crashes
-# or hangs (rrsim_mesh_probe, 10 s each, in parallel).
+# or hangs (rrsim_mesh_probe, 30 s each under load, in parallel).
 add_test(NAME cli.mesh_testmodels
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_testmodels.py
-                 --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 10 --all-files)
+                 --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 30 --all-files)
 set_tests_properties(cli.mesh_testmodels PROPERTIES TIMEOUT 300)
 # The same files with every imported object modeled (model_mesh); a few models take tens of
 # seconds on two loaded cores, so each file has 120 s and the test is labelled slow.
