@@ -3,6 +3,7 @@
 #include "gltf_memory_io.hpp"
 #include "gltf_shapes.hpp"
 
+#include <Eigen/Geometry>
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
@@ -89,7 +90,9 @@ class SceneBuilder {
     return static_cast<unsigned>(materials_.size() - 1);
   }
 
-  unsigned mesh(const std::string& name, const TriangleMesh& tm, unsigned material) {
+  // With `smooth`, vertex normals averaged over the triangles around each vertex (the round
+  // capsules); without, viewers shade every triangle flat, as glTF asks of a mesh without normals.
+  unsigned mesh(const std::string& name, const TriangleMesh& tm, unsigned material, bool smooth = false) {
     auto m = std::make_unique<aiMesh>();
     m->mName = aiString(name);
     m->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
@@ -99,6 +102,18 @@ class SceneBuilder {
     for (std::size_t k = 0; k < tm.vertices.size(); ++k) {
       const Vec3& v = tm.vertices[k];
       m->mVertices[k] = aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()), static_cast<ai_real>(v.z()));
+    }
+    if (smooth) {
+      std::vector<Vec3> normals(tm.vertices.size(), Vec3::Zero());
+      for (const auto& t : tm.triangles) {
+        const Vec3 n = (tm.vertices[t[1]] - tm.vertices[t[0]]).cross(tm.vertices[t[2]] - tm.vertices[t[0]]);
+        for (int c : t) normals[c] += n;
+      }
+      m->mNormals = new aiVector3D[tm.vertices.size()];
+      for (std::size_t k = 0; k < normals.size(); ++k) {
+        const Vec3 n = normals[k].normalized();
+        m->mNormals[k] = aiVector3D(static_cast<ai_real>(n.x()), static_cast<ai_real>(n.y()), static_cast<ai_real>(n.z()));
+      }
     }
     m->mNumFaces = static_cast<unsigned>(tm.triangles.size());
     m->mFaces = new aiFace[tm.triangles.size()];
@@ -194,7 +209,7 @@ std::vector<std::size_t> add_robot(SceneBuilder& b, const Chain& robot, const Ei
   std::size_t frame = base;
   for (int i = 0; i <= robot.dof(); ++i) {
     const double length = robot.lengths[static_cast<std::size_t>(i)];
-    const unsigned m = b.mesh(gltf_link_node(i), gltf_detail::capsule_mesh(robot.radius, length, t), mat);
+    const unsigned m = b.mesh(gltf_link_node(i), gltf_detail::capsule_mesh(robot.radius, length, t), mat, true);
     b.node(gltf_link_node(i), Eigen::Isometry3d::Identity(), frame, {m});
     if (i == robot.dof()) break;
     const Eigen::Isometry3d X = translation(Vec3(0, 0, length)) * joint_rotation(robot.axes[static_cast<std::size_t>(i)], q[i]);
@@ -219,12 +234,12 @@ Pillar visible_pillar(const Pillar& p, const Chain& robot) {
 void add_obstacle(SceneBuilder& b, const NamedObstacle& o, std::size_t parent, const Chain& robot, unsigned wall_mat,
                   unsigned ball_mat, unsigned pillar_mat, const Tessellation& t) {
   if (const auto* ball = std::get_if<Ball>(&o.shape)) {
-    const unsigned m = b.mesh(o.name, gltf_detail::capsule_mesh(ball->radius, 0.0, t), ball_mat);
+    const unsigned m = b.mesh(o.name, gltf_detail::capsule_mesh(ball->radius, 0.0, t), ball_mat, true);
     b.node(o.name, translation(ball->center), parent, {m});
   } else if (const auto* pillar = std::get_if<Pillar>(&o.shape)) {
     const Pillar p = visible_pillar(*pillar, robot);
     const Vec3 d = p.direction.normalized();
-    const unsigned m = b.mesh(o.name, gltf_detail::capsule_mesh(p.radius, *p.length, t), pillar_mat);
+    const unsigned m = b.mesh(o.name, gltf_detail::capsule_mesh(p.radius, *p.length, t), pillar_mat, true);
     b.node(o.name, along(p.point - d * (*p.length / 2), d), parent, {m});
   } else if (const auto* wall = std::get_if<Wall>(&o.shape)) {
     const unsigned m = b.mesh(o.name, gltf_detail::wall_mesh(*wall, t), wall_mat);
