@@ -54,23 +54,22 @@ std::vector<TriangleMesh> connected_components(const TriangleMesh& mesh, double 
   }
   std::unordered_map<int, std::size_t> component_of_root;
   std::vector<TriangleMesh> components;
-  std::vector<std::unordered_map<int, int>> local_index;
+  std::vector<int> local_index(n, -1);  // a welded vertex belongs to one component only
   for (const auto& t : mesh.triangles) {
     const std::array<int, 3> w{welded[t[0]], welded[t[1]], welded[t[2]]};
     if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) continue;  // collapsed by the weld
     const int root = sets.find(w[0]);
     auto [it, added] = component_of_root.try_emplace(root, components.size());
-    if (added) {
-      components.emplace_back();
-      local_index.emplace_back();
-    }
+    if (added) components.emplace_back();
     TriangleMesh& c = components[it->second];
-    auto& index = local_index[it->second];
     std::array<int, 3> local{};
     for (int k = 0; k < 3; ++k) {
-      auto [v, fresh] = index.try_emplace(w[k], static_cast<int>(c.vertices.size()));
-      if (fresh) c.vertices.push_back(mesh.vertices[w[k]]);
-      local[k] = v->second;
+      int& index = local_index[w[k]];
+      if (index < 0) {
+        index = static_cast<int>(c.vertices.size());
+        c.vertices.push_back(mesh.vertices[w[k]]);
+      }
+      local[k] = index;
     }
     c.triangles.push_back(local);
   }

@@ -16,8 +16,9 @@
 namespace rrsim::mesh_model {
 namespace {
 
-constexpr double kSampleSpacing = 1e-3;  // metres between mesh samples on a triangle...
-constexpr int kMaxDivisions = 16;        // ...up to this many divisions of its longest edge
+constexpr double kSampleSpacing = 1e-3;    // metres between mesh samples on a triangle...
+constexpr int kMaxDivisions = 16;          // ...up to this many divisions of its longest edge...
+constexpr double kSampleBudget = 400'000;  // ...fewer on a large mesh: about this many in all
 
 /// Smallest signed distance from p to the union, stopping once within `enough`.
 double union_distance(const Vec3& p, const std::vector<ModeledPrimitive>& primitives, double enough) {
@@ -32,11 +33,12 @@ double union_distance(const Vec3& p, const std::vector<ModeledPrimitive>& primit
 /// Calls f on every sample point of the triangle: a barycentric grid fine enough for the spacing
 /// (the vertices included) and the centroid.
 template <typename F>
-void for_triangle_samples(const Vec3& a, const Vec3& b, const Vec3& c, F&& f) {
+void for_triangle_samples(const Vec3& a, const Vec3& b, const Vec3& c, int max_divisions, F&& f) {
   const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-  const int k = std::clamp(static_cast<int>(std::ceil(longest / kSampleSpacing)), 1, kMaxDivisions);
+  const int k = std::clamp(static_cast<int>(std::ceil(longest / kSampleSpacing)), 1, max_divisions);
   for (int i = 0; i <= k; ++i) {
     for (int j = 0; i + j <= k; ++j) {
+      if ((i == 0 && j == 0) || i == k || j == k) continue;  // the vertices: checked once each
       const double s = static_cast<double>(i) / k;
       const double t = static_cast<double>(j) / k;
       f(a + s * (b - a) + t * (c - a));
@@ -136,7 +138,8 @@ bool covers_vertices(const TriangleMesh& mesh, const std::vector<ModeledPrimitiv
   return true;
 }
 
-void measure_model(const TriangleMesh& mesh, const MeshModelOptions& options, MeshModel& model) {
+void measure_model(const TriangleMesh& mesh, const MeshSurface& surface, const MeshModelOptions& options,
+                   MeshModel& model) {
   const double tolerance = options.coverage_tolerance;
   std::size_t samples = 0;
   std::size_t covered = 0;
@@ -151,16 +154,16 @@ void measure_model(const TriangleMesh& mesh, const MeshModelOptions& options, Me
     }
   };
   for (const Vec3& p : mesh.vertices) check(p);
+  const int max_divisions = std::clamp(
+      static_cast<int>(std::sqrt(2.0 * kSampleBudget / static_cast<double>(mesh.triangles.size()))), 1, kMaxDivisions);
   for (const auto& t : mesh.triangles) {
-    // Vertices are checked once above; the grid's corners again here cost little.
-    for_triangle_samples(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], check);
+    for_triangle_samples(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], max_divisions, check);
   }
   model.coverage = samples > 0 ? static_cast<double>(covered) / static_cast<double>(samples) : 0.0;
   model.worst_outside = worst;
 
   // The gap: points of the union's boundary (on one primitive's surface and not strictly inside
   // another), their distance to the mesh, 0 inside a closed mesh.
-  const MeshSurface surface(mesh);
   double gap = 0.0;
   for (std::size_t i = 0; i < model.primitives.size(); ++i) {
     for (const Vec3& p : surface_samples(model.primitives[i].shape)) {

@@ -35,7 +35,8 @@ void check_indices(const TriangleMesh& mesh) {
   }
 }
 
-mesh_model::Candidate model_component(const TriangleMesh& component, const MeshModelOptions& options) {
+mesh_model::Candidate model_component(const TriangleMesh& component, const MeshSurface& surface,
+                                      const MeshModelOptions& options) {
   using namespace mesh_model;
   // The box: cheap frames first (world, principal axes, the largest face groups); CGAL's optimal
   // box only for a part those leave loose and that has no dominant planar faces.
@@ -67,7 +68,7 @@ mesh_model::Candidate model_component(const TriangleMesh& component, const MeshM
   consider(fit_ball(component.vertices, box));
   for (int axis = 0; axis < 3; ++axis) consider(fit_pillar(component.vertices, box, axis));
   for (int axis = 0; axis < 3; ++axis) {
-    if (auto slab = fit_slab(component, box, axis, options)) consider(std::move(*slab));
+    if (auto slab = fit_slab(component, box, axis, surface, options)) consider(std::move(*slab));
   }
   if (volume < kGoodFill * best.volume) {
     Candidate parts = split_into_boxes(component, options);
@@ -91,11 +92,12 @@ MeshModel model_mesh(const TriangleMesh& mesh, const MeshModelOptions& options) 
     hi = hi.cwiseMax(p);
   }
   const double weld = 1e-9 * std::max(1.0, (hi - lo).norm());
+  const MeshSurface surface(mesh);
   for (const TriangleMesh& component : mesh_model::connected_components(mesh, weld)) {
-    for (auto& p : model_component(component, options).primitives) model.primitives.push_back(std::move(p));
+    for (auto& p : model_component(component, surface, options).primitives) model.primitives.push_back(std::move(p));
   }
   mesh_model::merge_slab_pairs(model.primitives);
-  mesh_model::measure_model(mesh, options, model);
+  mesh_model::measure_model(mesh, surface, options, model);
   if (model.coverage < 1.0) {
     std::ostringstream text;
     text << "coverage " << model.coverage << ": a mesh point lies " << model.worst_outside << " m outside the model";

@@ -4,6 +4,7 @@
 /// box frames, primitive candidates, slab openings, splitting, pairs of slabs, measures.
 
 #include "rrsim/geometry/mesh_model.hpp"
+#include "rrsim/geometry/mesh_surface.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -76,9 +77,10 @@ Candidate fit_pillar(const std::vector<Vec3>& points, const Box& box, int axis);
 /// A wall with `normal_axis` of the box as normal and the openings that go all the way
 /// through (holes from inner loops of slices, gaps from slots open at an edge); a slot that
 /// stops short of the far edge gives a wall with gaps over its depth and a plain slab beyond.
-/// Empty when the part is not a closed mesh whose slices close.
+/// Empty when the part is not a closed mesh whose slices close. `surface` is the whole object's
+/// (a hole's radius is the distance from its axis to it: never larger than the hole).
 std::optional<Candidate> fit_slab(const TriangleMesh& mesh, const Box& box, int normal_axis,
-                                  const MeshModelOptions& options);
+                                  const MeshSurface& surface, const MeshModelOptions& options);
 
 /// Covers a part (not necessarily closed) by plain slabs: cuts it by planes normal to its box
 /// axes where the summed volume of the parts' boxes drops most, recursively.
@@ -91,7 +93,8 @@ void merge_slab_pairs(std::vector<ModeledPrimitive>& primitives);
 /// Whether every vertex, edge midpoint and centroid of `mesh` is within `tolerance` of the union.
 bool covers_vertices(const TriangleMesh& mesh, const std::vector<ModeledPrimitive>& primitives, double tolerance);
 
-/// Fills coverage, worst_outside and hausdorff_gap of `model` for `mesh`.
-void measure_model(const TriangleMesh& mesh, const MeshModelOptions& options, MeshModel& model);
+/// Fills coverage, worst_outside and hausdorff_gap of `model` for `mesh` (whose surface is `surface`).
+void measure_model(const TriangleMesh& mesh, const MeshSurface& surface, const MeshModelOptions& options,
+                   MeshModel& model);
 
 }  // namespace rrsim::mesh_model

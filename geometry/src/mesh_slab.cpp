@@ -5,8 +5,6 @@
 
 #include "mesh_model_parts.hpp"
 
-#include "rrsim/geometry/mesh_surface.hpp"
-
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -14,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <unordered_map>
+#include <variant>
 
 namespace rrsim::mesh_model {
 namespace {
@@ -244,7 +243,7 @@ bool hole_fits(const Opening& hole, double w, double v0, double v1, const std::v
 }  // namespace
 
 std::optional<Candidate> fit_slab(const TriangleMesh& mesh, const Box& box, int normal_axis,
-                                  const MeshModelOptions& options) {
+                                  const MeshSurface& surface, const MeshModelOptions& options) {
   const int ia = (normal_axis + 1) % 3;
   const int ib = (normal_axis + 2) % 3;
   const Vec3 axis_a = box.axes.col(ia);
@@ -272,7 +271,6 @@ std::optional<Candidate> fit_slab(const TriangleMesh& mesh, const Box& box, int 
   const std::vector<Loop>& mid = sections.front();
   std::vector<Opening> holes_ab;  // at = (a, b) coordinates
   std::vector<std::string> hole_roles;
-  std::optional<MeshSurface> surface;
   for (std::size_t i = 0; i < mid.size(); ++i) {
     int depth = 0;
     for (std::size_t j = 0; j < mid.size(); ++j) {
@@ -289,9 +287,8 @@ std::optional<Candidate> fit_slab(const TriangleMesh& mesh, const Box& box, int 
       centre /= static_cast<double>(mid[i].size());
       if (!inside(mid[i], centre)) continue;
     }
-    if (!surface) surface.emplace(mesh);
     const Vec3 axis_point = box.center + centre.x() * axis_a + centre.y() * axis_b;
-    const double r = surface->distance(Segment{axis_point - 0.5 * t * normal, axis_point + 0.5 * t * normal});
+    const double r = surface.distance(Segment{axis_point - 0.5 * t * normal, axis_point + 0.5 * t * normal});
     if (r <= min_size) continue;  // closed somewhere: not a through-hole
     holes_ab.push_back({OpeningType::hole, centre, r});
     hole_roles.push_back(round ? "hole" : "inscribed hole");
@@ -371,6 +368,9 @@ std::optional<Candidate> fit_slab(const TriangleMesh& mesh, const Box& box, int 
     if (!best || candidate.volume < best->volume) best = std::move(candidate);
   }
   if (!best) return std::nullopt;
+  bool any_opening = false;
+  for (const auto& p : best->primitives) any_opening = any_opening || !std::get<Wall>(p.shape).openings.empty();
+  if (!any_opening) return std::nullopt;  // the plain slab, a candidate of its own
   if (covers_vertices(mesh, best->primitives, options.coverage_tolerance)) return best;
   return std::nullopt;
 }

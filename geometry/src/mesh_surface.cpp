@@ -14,7 +14,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -100,19 +100,27 @@ class SegmentClosest {
 /// Whether every undirected edge is shared by exactly two triangles running it in opposite
 /// directions (a closed, consistently oriented surface).
 bool closed_and_oriented(const TriangleMesh& mesh) {
-  std::map<std::pair<int, int>, int> directed;
+  // Each edge as (lower index, higher index, direction bit): sorted, every edge must come
+  // exactly twice, once each way.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
     for (int i = 0; i < 3; ++i) {
       const int a = t[i];
       const int b = t[(i + 1) % 3];
       if (a == b) return false;
-      if (++directed[{a, b}] > 1) return false;
+      const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+      const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+      edges.push_back((lo << 33) | (hi << 1) | (a < b ? 0u : 1u));
     }
   }
-  for (const auto& [edge, count] : directed) {
-    if (directed.find({edge.second, edge.first}) == directed.end()) return false;
+  if (edges.empty()) return false;
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 0; i < edges.size(); i += 2) {
+    if (i + 1 >= edges.size() || (edges[i] | 1u) != edges[i + 1] || (edges[i] & 1u) != 0u) return false;
+    if (i + 2 < edges.size() && (edges[i + 2] >> 1) == (edges[i] >> 1)) return false;  // a third face
   }
-  return !directed.empty();
+  return true;
 }
 
 }  // namespace
