@@ -1,7 +1,5 @@
 #include "rrsim/kinematics/pose_solver.hpp"
 
-#include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -42,6 +40,37 @@ void clamp_to_limits(const Chain& chain, Eigen::VectorXd& q) {
 
 /// Steps below this (radians) turn the joints' cosines and sines by the Taylor series below.
 constexpr double kSeriesStep = 0.75;
+
+/// Solves A x = b for a symmetric positive definite A by Cholesky on its lower triangle (A is
+/// overwritten by the factor, b by x); false when A is not positive definite. Written out for
+/// the fixed 3x3 and 6x6: Eigen's LLT of a 6x6 took 4 times as many instructions (callgrind).
+template <int N>
+bool cholesky_solve(Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, 1>& b) {
+  for (int j = 0; j < N; ++j) {
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+    if (!(d > 0.0)) return false;
+    d = std::sqrt(d);
+    A(j, j) = d;
+    const double inverse = 1.0 / d;
+    for (int i = j + 1; i < N; ++i) {
+      double v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= A(i, k) * A(j, k);
+      A(i, j) = v * inverse;
+    }
+  }
+  for (int i = 0; i < N; ++i) {
+    double v = b[i];
+    for (int k = 0; k < i; ++k) v -= A(i, k) * b[k];
+    b[i] = v / A(i, i);
+  }
+  for (int i = N - 1; i >= 0; --i) {
+    double v = b[i];
+    for (int k = i + 1; k < N; ++k) v -= A(k, i) * b[k];
+    b[i] = v / A(i, i);
+  }
+  return true;
+}
 
 /// Exact cosines and sines of ws.q.
 void set_cos_sin(int n, PoseWorkspace& ws) {
@@ -88,23 +117,45 @@ void advance(const Chain& chain, PoseWorkspace& ws) {
 
 /// The recursion of forward_kinematics() (the reference, which pose_solver_test compares with)
 /// from the joints' cosines and sines, keeping only what the iteration needs: each joint's world
-/// axis and origin and the tool frame.
+/// axis and origin and the tool frame. The frame's columns x, y, z stay in registers.
 void chain_frames(const Chain& chain, PoseWorkspace& ws, Eigen::Matrix3d& R, Eigen::Vector3d& p) {
-  R = chain.base.linear();
-  p = chain.base.translation() + R.col(2) * chain.lengths[0];
+  Eigen::Vector3d x = chain.base.linear().col(0);
+  Eigen::Vector3d y = chain.base.linear().col(1);
+  Eigen::Vector3d z = chain.base.linear().col(2);
+  p = chain.base.translation() + z * chain.lengths[0];
   for (int i = 0; i < chain.dof(); ++i) {
-    const int k = chain.axes[i] == JointAxis::x ? 0 : chain.axes[i] == JointAxis::y ? 1 : 2;
-    ws.axes.col(i) = R.col(k);
+    const double c = ws.cosines[i];
+    const double s = ws.sines[i];
     ws.origins.col(i) = p;
-    // With (k, a, b) cyclic, Rot(e_k, q) sends e_a to c e_a + s e_b and e_b to -s e_a + c e_b.
-    const int a = (k + 1) % 3;
-    const int b = (k + 2) % 3;
-    const Eigen::Vector3d ca = R.col(a);
-    const Eigen::Vector3d cb = R.col(b);
-    R.col(a) = ca * ws.cosines[i] + cb * ws.sines[i];
-    R.col(b) = cb * ws.cosines[i] - ca * ws.sines[i];
-    p += R.col(2) * chain.lengths[i + 1];
+    // Rot(e_k, q) with (k, a, b) cyclic sends e_a to c e_a + s e_b and e_b to -s e_a + c e_b.
+    switch (chain.axes[i]) {
+      case JointAxis::x: {
+        ws.axes.col(i) = x;
+        const Eigen::Vector3d a = y;
+        y = a * c + z * s;
+        z = z * c - a * s;
+        break;
+      }
+      case JointAxis::y: {
+        ws.axes.col(i) = y;
+        const Eigen::Vector3d a = z;
+        z = a * c + x * s;
+        x = x * c - a * s;
+        break;
+      }
+      case JointAxis::z: {
+        ws.axes.col(i) = z;
+        const Eigen::Vector3d a = x;
+        x = a * c + y * s;
+        y = y * c - a * s;
+        break;
+      }
+    }
+    p += z * chain.lengths[i + 1];
   }
+  R.col(0) = x;
+  R.col(1) = y;
+  R.col(2) = z;
 }
 
 /// The iteration on `Rows` rows (3: position only, 6: pose); fills `result` but its q.
@@ -170,12 +221,11 @@ void iterate(const Chain& chain, const Goal& goal, const SolverSettings& setting
       for (int c = 0; c <= r; ++c) A(r, c) = Jt.col(r).dot(Jt.col(c));
     }
     A.diagonal().array() += options.damping * error * error + options.bias;
-    const Eigen::LLT<Square, Eigen::Lower> factor(A);
-    if (factor.info() != Eigen::Success) {
+    Vector y = e;
+    if (!cholesky_solve<Rows>(A, y)) {
       result.status = SolveStatus::singular;
       return;
     }
-    const Vector y = factor.solve(e);
     ws.step.noalias() = Jt.template leftCols<Rows>() * y;
     const double largest = ws.step.cwiseAbs().maxCoeff();
     if (largest > options.max_step) ws.step *= options.max_step / largest;

@@ -30,9 +30,9 @@ struct PoseOptions {
   int max_iterations = 60;  ///< per start
   int restarts = 8;         ///< further starts (fixed-seed random configurations within the limits)
   double accuracy = 0.1;    ///< converge to this fraction of the scene's tolerances
-  double damping = 0.05;    ///< lambda^2 = damping |e|^2 + bias (|e| weighted, metres)
+  double damping = 0.1;     ///< lambda^2 = damping |e|^2 + bias (|e| weighted, metres)
   double bias = 1e-12;      ///< the damping floor, metres^2
-  double max_step = 0.6;    ///< radians per joint per iteration
+  double max_step = 1.0;    ///< radians per joint per iteration
   int stall_iterations = 12;  ///< a start ends when its error has not halved for this many iterations
   std::uint64_t seed = 1;   ///< of the restarts' configurations
 };
