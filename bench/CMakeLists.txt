@@ -49,3 +49,9 @@ if(ompl_FOUND)
 else()
   message(STATUS "OMPL not found (libompl-dev): rrsim_bench_plan is left out")
 endif()
+
+# The mesh-modeling benchmark of issue 6 (plain main, prints a table): the desk modeled (target
+# under 100 ms) and meshes of 200,000 triangles tessellated from the desk and a plate (under 1 s).
+add_executable(rrsim_bench_mesh mesh_bench.cpp bench_stats.cpp)
+target_link_libraries(rrsim_bench_mesh PRIVATE rrsim::import CLI11::CLI11 rrsim_warnings)
+target_compile_definitions(rrsim_bench_mesh PRIVATE RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
