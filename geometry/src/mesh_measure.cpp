@@ -153,7 +153,11 @@ void measure_model(const TriangleMesh& mesh, const MeshSurface& surface, const M
       worst = std::max(worst, d);
     }
   };
-  for (const Vec3& p : mesh.vertices) check(p);
+  std::vector<char> used(mesh.vertices.size(), 0);  // the points of the mesh: those of its triangles
+  for (const auto& t : mesh.triangles) used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    if (used[i]) check(mesh.vertices[i]);
+  }
   const int max_divisions = std::clamp(
       static_cast<int>(std::sqrt(2.0 * kSampleBudget / static_cast<double>(mesh.triangles.size()))), 1, kMaxDivisions);
   for (const auto& t : mesh.triangles) {
@@ -174,7 +178,10 @@ void measure_model(const TriangleMesh& mesh, const MeshSurface& surface, const M
         hidden = j != i && signed_distance(p, model.primitives[j].shape) < -1e-9;
       }
       if (hidden) continue;
-      const double d = surface.surface_distance(p);
+      double d = surface.surface_distance(p);
+      if (!std::isfinite(d)) {  // no triangle with an area: the distance to the nearest vertex
+        for (const Vec3& q : mesh.vertices) d = std::min(d, (p - q).norm());
+      }
       if (d > gap && !surface.contains(p)) gap = d;
     }
   }

@@ -93,7 +93,9 @@ MeshModel model_mesh(const TriangleMesh& mesh, const MeshModelOptions& options) 
   }
   const double weld = 1e-9 * std::max(1.0, (hi - lo).norm());
   const MeshSurface surface(mesh);
-  for (const TriangleMesh& component : mesh_model::connected_components(mesh, weld)) {
+  std::vector<TriangleMesh> components = mesh_model::connected_components(mesh, weld);
+  if (components.empty()) components.push_back(mesh);  // every triangle collapsed to a point: its points
+  for (const TriangleMesh& component : components) {
     for (auto& p : model_component(component, surface, options).primitives) model.primitives.push_back(std::move(p));
   }
   mesh_model::merge_slab_pairs(model.primitives);

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
 #include <variant>
 
 namespace rrsim {
@@ -220,6 +222,33 @@ TEST(MeshModel, UnionOfPrimitivesHoldsEveryVertexAsReported) {
     double best = 1.0;
     for (const auto& primitive : model.primitives) best = std::min(best, signed_distance(p, primitive.shape));
     EXPECT_LE(best, 1e-4);
+  }
+}
+
+TEST(MeshModel, DegenerateAndOpenMeshesAreStillCovered) {
+  std::vector<std::pair<std::string, TriangleMesh>> cases;
+  cases.push_back({"one triangle", {{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, {{0, 1, 2}}}});
+  cases.push_back({"flat square", {{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)}, {{0, 1, 2}, {0, 2, 3}}}});
+  cases.push_back({"collinear", {{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)}, {{0, 1, 2}}}});
+  cases.push_back({"a point", {{Vec3(1, 1, 1), Vec3(1, 1, 1), Vec3(1, 1, 1)}, {{0, 1, 2}}}});
+  TriangleMesh cubes;  // two unit cubes sharing an edge: not manifold there
+  for (const Vec3& origin : {Vec3(0, 0, 0), Vec3(1, 1, 0)}) {
+    const int base = static_cast<int>(cubes.vertices.size());
+    for (int k = 0; k < 8; ++k) cubes.vertices.push_back(origin + Vec3(k & 1, (k >> 1) & 1, (k >> 2) & 1));
+    const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                              {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& f : faces) cubes.triangles.push_back({base + f[0], base + f[1], base + f[2]});
+  }
+  cases.push_back({"cubes sharing an edge", cubes});
+  TriangleMesh open_box = cubes;
+  open_box.triangles.resize(10);  // the first cube without one face
+  cases.push_back({"open box", open_box});
+  for (const auto& [name, mesh] : cases) {
+    SCOPED_TRACE(name);
+    const MeshModel model = model_mesh(mesh);
+    EXPECT_FALSE(model.primitives.empty());
+    expect_covered(model);
+    EXPECT_TRUE(std::isfinite(model.hausdorff_gap));
   }
 }
 
