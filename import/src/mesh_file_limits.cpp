@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace rrsim::mesh_detail {
@@ -61,9 +62,11 @@ std::optional<std::string> check_stl(const std::filesystem::path& file, std::uin
 
 // PLY: "element NAME COUNT" lines with their properties, up to "end_header".
 std::optional<std::string> check_ply(const std::filesystem::path& file, std::uintmax_t size, std::size_t max_triangles) {
-  const std::string head = read_prefix(file, 64 * 1024);
+  const std::string head = read_prefix(file, 1 << 20);
+  if (head.compare(0, 3, "ply") != 0) return std::nullopt;  // assimp says what is wrong
   const auto end = head.find("end_header");
-  if (head.compare(0, 3, "ply") != 0 || end == std::string::npos) return std::nullopt;  // assimp says what is wrong
+  // assimp 5.2.5 loops for ever over a header that does not end.
+  if (end == std::string::npos) return "PLY header without end_header in its first MiB (truncated or not a PLY)";
   std::istringstream lines(head.substr(0, end));
   std::string line;
   bool binary = false;
@@ -152,6 +155,90 @@ std::optional<std::string> check_off(const std::filesystem::path& file, std::uin
   return std::nullopt;
 }
 
+// The value of attribute `name` in the start tag `tag` ("" when absent).
+std::string attribute(std::string_view tag, std::string_view name) {
+  for (std::size_t at = tag.find(name); at != std::string_view::npos; at = tag.find(name, at + 1)) {
+    if (at == 0 || !std::isspace(static_cast<unsigned char>(tag[at - 1]))) continue;
+    std::size_t k = at + name.size();
+    while (k < tag.size() && std::isspace(static_cast<unsigned char>(tag[k]))) ++k;
+    if (k >= tag.size() || tag[k] != '=') continue;
+    ++k;
+    while (k < tag.size() && std::isspace(static_cast<unsigned char>(tag[k]))) ++k;
+    if (k >= tag.size() || (tag[k] != '"' && tag[k] != '\'')) continue;
+    const std::size_t close = tag.find(tag[k], k + 1);
+    if (close == std::string_view::npos) return {};
+    return std::string(tag.substr(k + 1, close - k - 1));
+  }
+  return {};
+}
+
+// The text of every <name>...</name> inside `body`, joined by spaces.
+std::string contents(std::string_view body, const std::string& name) {
+  std::string out;
+  const std::string open = "<" + name + ">", close = "</" + name + ">";
+  for (std::size_t at = body.find(open); at != std::string_view::npos; at = body.find(open, at + 1)) {
+    const std::size_t end = body.find(close, at);
+    if (end == std::string_view::npos) break;
+    out.append(body.substr(at + open.size(), end - at - open.size())).push_back(' ');
+  }
+  return out;
+}
+
+// Whitespace-separated unsigned integers; nothing when a token is not one.
+std::optional<std::vector<std::uintmax_t>> indices(const std::string& text) {
+  std::vector<std::uintmax_t> out;
+  std::istringstream words(text);
+  std::string w;
+  while (words >> w) {
+    if (w.size() > 19 || w.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    out.push_back(std::stoull(w));
+  }
+  return out;
+}
+
+// Collada primitives whose <p> holds fewer indices than their count asks for, or anything but
+// indices, send assimp 5.2.5 into a loop that allocates without end: refuse them first.
+std::optional<std::string> check_collada(const std::filesystem::path& file, std::uintmax_t size) {
+  const std::string text = read_prefix(file, static_cast<std::size_t>(size));
+  for (const std::string kind : {"triangles", "polylist"}) {
+    const std::string open = "<" + kind, close = "</" + kind + ">";
+    for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
+      const char next = at + open.size() < text.size() ? text[at + open.size()] : '\0';
+      if (!std::isspace(static_cast<unsigned char>(next)) && next != '>') continue;
+      const std::size_t tag_end = text.find('>', at);
+      if (tag_end == std::string::npos) break;
+      if (text[tag_end - 1] == '/') continue;  // empty element
+      const std::size_t end = text.find(close, tag_end);
+      if (end == std::string::npos) return "Collada <" + kind + "> without its closing tag";
+      const std::string_view tag(text.data() + at, tag_end - at);
+      const std::string_view body(text.data() + tag_end + 1, end - tag_end - 1);
+      const std::string count_text = attribute(tag, "count");
+      const auto count = indices(count_text);
+      if (!count || count->size() != 1) return "Collada <" + kind + "> has an unusable count '" + count_text + "'";
+      std::uintmax_t stride = 0;
+      for (std::size_t in = body.find("<input"); in != std::string_view::npos; in = body.find("<input", in + 1)) {
+        const auto offset = indices(attribute(body.substr(in, body.find('>', in) - in), "offset"));
+        if (offset && offset->size() == 1) stride = std::max(stride, offset->front() + 1);
+      }
+      stride = std::max<std::uintmax_t>(stride, 1);
+      std::uintmax_t corners = 3 * count->front();
+      if (kind == "polylist") {
+        const auto vcount = indices(contents(body, "vcount"));
+        if (!vcount) return "Collada <polylist> has a <vcount> entry that is not a count";
+        corners = 0;
+        for (std::uintmax_t v : *vcount) corners = add_sat(corners, v);
+      }
+      const auto p = indices(contents(body, "p"));
+      if (!p) return "Collada <" + kind + "> has a <p> entry that is not an index";
+      const std::uintmax_t needed = mul_sat(corners, stride);
+      if (p->size() < needed)
+        return "Collada <" + kind + " count=\"" + count_text + "\"> needs " + std::to_string(needed) +
+               " indices, its <p> has " + std::to_string(p->size());
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::uintmax_t byte_budget(std::size_t max_triangles) {
@@ -165,8 +252,14 @@ std::optional<std::string> refuse_before_reading(const std::filesystem::path& fi
            std::to_string(byte_budget(max_triangles)) + " bytes for at most " + std::to_string(max_triangles) +
            " triangles";
   const std::string ext = lower_extension(file);
+  // assimp also recognises PLY and Collada by their content under any other name.
+  const std::string head = read_prefix(file, 1024);
+  std::string lower_head = head;
+  std::transform(lower_head.begin(), lower_head.end(), lower_head.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".stl") return check_stl(file, file_size, max_triangles);
-  if (ext == ".ply") return check_ply(file, file_size, max_triangles);
+  if (ext == ".ply" || head.rfind("ply", 0) == 0) return check_ply(file, file_size, max_triangles);
+  if (ext == ".dae" || lower_head.find("<collada") != std::string::npos) return check_collada(file, file_size);
   if (ext == ".off") return check_off(file, file_size, max_triangles);
   return std::nullopt;
 }

@@ -343,6 +343,25 @@ TEST_F(MeshImportTest, FileOverTheByteBudgetIsRefusedUnread) {
   EXPECT_NE(what.find("exceeds the budget"), std::string::npos) << what;
 }
 
+// Inputs that send assimp 5.2.5 into an endless loop (found by mutating the test files) are
+// refused before it reads them.
+TEST_F(MeshImportTest, PlyHeaderWithoutEndIsRefused) {
+  const std::string ply = test::ply_ascii(test::unit_cube());
+  const std::string what = refusal(write("cut.ply", ply.substr(0, ply.find("end_header") - 10)));
+  EXPECT_NE(what.find("end_header"), std::string::npos) << what;
+}
+
+TEST_F(MeshImportTest, ColladaWithTooFewOrBrokenIndicesIsRefused) {
+  const std::string text = test::collada({{"box", test::unit_cube()}}, "Z_UP");
+  std::string short_p = text;
+  short_p.erase(short_p.find("</p>") - 2, 2);  // the last index of 36
+  const std::string what = refusal(write("short.dae", short_p));
+  EXPECT_NE(what.find("needs 36 indices, its <p> has 35"), std::string::npos) << what;
+  std::string broken = text;
+  broken[broken.find("<p>") + 4] = '\x16';
+  EXPECT_NE(refusal(write("broken.dae", broken)).find("not an index"), std::string::npos);
+}
+
 TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
   const std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
                           "property float y\nproperty float z\nelement face 10\nproperty list uchar int "
