@@ -12,6 +12,7 @@ endif()
 option(RRSIM_BUILD_TESTS "Build the unit and integration tests" ON)
 option(RRSIM_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(RRSIM_BUILD_CLI "Build the rrsim command" ON)
+option(RRSIM_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -44,6 +45,10 @@ endif()
 
 if(RRSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(RRSIM_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz ${CMAKE_BINARY_DIR}/fuzz)
 endif()
 
 # Package export: find_package(rrsim) from an installed prefix.

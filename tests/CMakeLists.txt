@@ -20,3 +20,6 @@ if(RRSIM_BUILD_CLI)
   add_subdirectory(cli)
 endif()
 add_subdirectory(install)
+if(NOT RRSIM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)  # the fuzz targets' regressions, replayed
+endif()

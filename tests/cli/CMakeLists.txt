@@ -43,6 +43,27 @@ add_test(NAME cli.solve_passes_rrcheck.paper14.semi
                  --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
                  --scene ${PROJECT_SOURCE_DIR}/samples/paper14.yaml -- --method semi)
 
+# The default solve of every sample, too (the loop above runs --all).
+foreach(scene ${sample_scenes})
+  get_filename_component(stem ${scene} NAME_WE)
+  add_test(NAME cli.solve_passes_rrcheck.${stem}.default
+           COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/solutions_pass_rrcheck.py
+                   --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON} --scene ${scene})
+endforeach()
+
+# The bad input catalogue (tests/bad_inputs/manifest.txt): exit status, one line naming file and
+# cause, no crash, output files left as they were.
+add_test(NAME cli.bad_inputs
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.py --rrsim $<TARGET_FILE:rrsim>
+                 --catalogue ${PROJECT_SOURCE_DIR}/tests/bad_inputs --samples ${PROJECT_SOURCE_DIR}/samples)
+set_tests_properties(cli.bad_inputs PROPERTIES TIMEOUT 600)
+
+# Same input, same options: byte-identical outputs (but the timing fields), any thread count.
+add_test(NAME cli.determinism
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py --rrsim $<TARGET_FILE:rrsim>
+                 --samples ${PROJECT_SOURCE_DIR}/samples)
+set_tests_properties(cli.determinism PROPERTIES TIMEOUT 900)
+
 add_test(NAME cli.exit_codes
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
                  --rrsim $<TARGET_FILE:rrsim> --samples ${PROJECT_SOURCE_DIR}/samples)
@@ -56,6 +77,12 @@ foreach(stem paper12 paper14)
                    --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml)
   set_tests_properties(cli.plan_passes_rrcheck.${stem} PROPERTIES TIMEOUT 300)
 endforeach()
+# `six` has no path yet: then rrsim must say so (exit 1) and write nothing.
+add_test(NAME cli.plan_passes_rrcheck.six
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
+                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                 --scene ${PROJECT_SOURCE_DIR}/samples/six.yaml --allow-no-path)
+set_tests_properties(cli.plan_passes_rrcheck.six PROPERTIES TIMEOUT 300)
 
 # Every file of Debian's assimp-testmodels is imported or refused with one line, none crashes
 # or hangs (rrsim_mesh_probe, 30 s each under load, in parallel).

@@ -14,6 +14,8 @@ def main():
     ap.add_argument("--rrcheck", required=True)
     ap.add_argument("--scene", required=True)
     ap.add_argument("--python", default=sys.executable)
+    ap.add_argument("--allow-no-path", action="store_true",
+                    help="a scene rrsim cannot plan yet: then exit 1 saying 'no path' and no file written also pass")
     ap.add_argument("plan_args", nargs="*")
     args = ap.parse_args()
     folder = tempfile.mkdtemp()
@@ -21,6 +23,10 @@ def main():
     run = subprocess.run([args.rrsim, "plan", args.scene, "--json", out, "--csv", csv] + args.plan_args,
                          capture_output=True, text=True)
     print(run.stdout.strip())
+    if args.allow_no_path and run.returncode == 1 and ": no path: " in run.stderr:
+        written = [f for f in (out, csv) if os.path.exists(f)]
+        print("no path, as allowed: %s%s" % (run.stderr.strip().splitlines()[-1], "; but wrote %s" % written if written else ""))
+        return 1 if written else 0
     if run.returncode != 0:
         print("rrsim plan exited %d: %s" % (run.returncode, run.stderr.strip()))
         return 1

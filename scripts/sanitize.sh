@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds rrsim and its tests with AddressSanitizer and UndefinedBehaviorSanitizer (gcc, -O1,
+# benchmarks off) and runs the whole test suite; any sanitizer report fails the run.
+#
+#   scripts/sanitize.sh [BUILD_DIR]   (default: build-asan)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-asan}
+flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DRRSIM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j2
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
+ctest --test-dir "$build" --output-on-failure -j2 --timeout 900

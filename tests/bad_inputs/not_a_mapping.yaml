@@ -1,0 +1,3 @@
+# Broken on purpose: a list, not a mapping
+- format
+- robot

@@ -1,0 +1,13 @@
+# Broken on purpose: two YAML documents
+format: rrsim-scene/1
+name: two_documents
+robot:
+  joints: R P P' P R
+  links: [0.1, 0.2, 0.2, 0.2, 0.1, 0.05]
+  radius: 0.02
+  limits: [-170, 170]
+obstacles:
+  - {name: b, type: ball, center: [0.3, 0.3, 0.3], radius: 0.05}
+goal: {position: [0.3, 0.0, 0.5]}
+---
+format: rrsim-scene/1
