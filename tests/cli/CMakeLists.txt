@@ -59,9 +59,11 @@ add_test(NAME cli.bad_inputs
 set_tests_properties(cli.bad_inputs PROPERTIES TIMEOUT 600)
 
 # Same input, same options: byte-identical outputs (but the timing fields), any thread count.
+file(GLOB determinism_meshes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/geometry/data/meshes/*.stl)
 add_test(NAME cli.determinism
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py --rrsim $<TARGET_FILE:rrsim>
-                 --samples ${PROJECT_SOURCE_DIR}/samples)
+                 --samples ${PROJECT_SOURCE_DIR}/samples
+                 --meshes ${determinism_meshes} ${PROJECT_SOURCE_DIR}/../shared/meshes/desk.obj)
 set_tests_properties(cli.determinism PROPERTIES TIMEOUT 900)
 
 add_test(NAME cli.exit_codes
@@ -77,12 +79,19 @@ foreach(stem paper12 paper14)
                    --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml)
   set_tests_properties(cli.plan_passes_rrcheck.${stem} PROPERTIES TIMEOUT 300)
 endforeach()
-# `six` has no path yet: then rrsim must say so (exit 1) and write nothing.
-add_test(NAME cli.plan_passes_rrcheck.six
-         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
-                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
-                 --scene ${PROJECT_SOURCE_DIR}/samples/six.yaml --allow-no-path)
-set_tests_properties(cli.plan_passes_rrcheck.six PROPERTIES TIMEOUT 300)
+# The other samples (`six` has no path yet): a path they get passes rrcheck; without one, rrsim
+# must say so (exit 1) and write nothing.
+foreach(scene ${sample_scenes})
+  get_filename_component(stem ${scene} NAME_WE)
+  if(stem STREQUAL "paper12" OR stem STREQUAL "paper14")
+    continue()
+  endif()
+  add_test(NAME cli.plan_passes_rrcheck.${stem}
+           COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
+                   --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                   --scene ${scene} --allow-no-path)
+  set_tests_properties(cli.plan_passes_rrcheck.${stem} PROPERTIES TIMEOUT 300)
+endforeach()
 
 # Every file of Debian's assimp-testmodels is imported or refused with one line, none crashes
 # or hangs (rrsim_mesh_probe, 30 s each under load, in parallel).
