@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev libompl-dev
   assimp-testmodels
+  clang libclang-rt-14-dev
   python3 python3-yaml
 )
 
