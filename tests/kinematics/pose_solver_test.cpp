@@ -30,7 +30,15 @@ std::atomic<long> allocation_count{0};
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define RRSIM_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define RRSIM_SANITIZED 1
+#endif
+#endif
+#if defined(__GLIBC__) && !defined(RRSIM_SANITIZED)
+#define RRSIM_COUNT_MALLOC 1
 extern "C" void* __libc_malloc(std::size_t size);
 extern "C" void* malloc(std::size_t size) {
   ++allocation_count;
@@ -213,7 +221,7 @@ TEST(PoseSolver, TheIterationAllocatesNothing) {
     EXPECT_EQ(r.status, SolveStatus::max_iterations);
     return made;
   };
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#ifdef RRSIM_COUNT_MALLOC
   {  // The count sees Eigen's allocations too.
     const long before = allocation_count.load();
     Eigen::VectorXd scratch(chain.dof());
