@@ -60,19 +60,31 @@ std::optional<Eigen::Matrix3d> optimal_axes(const std::vector<Vec3>& points) {
 }
 
 /// Snaps axes within a small angle of world axes onto them (CAD meshes are usually aligned,
-/// and the optimiser leaves a tilt of a few microradians).
+/// and the optimiser leaves a tilt of a few microradians); the others are turned with them so
+/// that the axes stay orthonormal (a box with skew axes would not hold its points).
 Eigen::Matrix3d snapped(const Eigen::Matrix3d& axes) {
   constexpr double kCos = 0.999999;
   Eigen::Matrix3d out = axes;
+  std::vector<int> snapped_columns;
   for (int c = 0; c < 3; ++c) {
     for (int w = 0; w < 3; ++w) {
       if (std::abs(axes(w, c)) > kCos) {
         out.col(c) = Vec3::Unit(w) * (axes(w, c) > 0 ? 1.0 : -1.0);
+        snapped_columns.push_back(c);
       }
     }
   }
-  if (std::abs(out.determinant() - 1.0) > 1e-9 && std::abs(out.determinant() + 1.0) > 1e-9) return axes;
-  return right_handed(out);
+  if (snapped_columns.empty()) return axes;
+  int k = snapped_columns.front();
+  if (snapped_columns.size() >= 2 && snapped_columns[1] == (k + 2) % 3) k = snapped_columns[1];  // then k + 1 is snapped too
+  const int a = (k + 1) % 3;
+  const int b = (k + 2) % 3;
+  if (snapped_columns.size() == 1) {  // the other two turned into the plane normal to the snapped one
+    out.col(a) = (axes.col(a) - axes.col(a).dot(out.col(k)) * out.col(k)).normalized();
+  }
+  out.col(b) = out.col(k).cross(out.col(a));  // right-handed, as (k, k+1, k+2) is cyclic
+  if (!((out.transpose() * out - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12)) return axes;
+  return out;
 }
 
 }  // namespace

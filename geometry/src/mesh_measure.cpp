@@ -47,6 +47,12 @@ void for_triangle_samples(const Vec3& a, const Vec3& b, const Vec3& c, int max_d
   f((a + b + c) / 3.0);
 }
 
+/// The finest grid per triangle that keeps the samples of the whole mesh within the budget.
+int divisions_within_budget(const TriangleMesh& mesh) {
+  return std::clamp(static_cast<int>(std::sqrt(2.0 * kSampleBudget / static_cast<double>(std::max<std::size_t>(1, mesh.triangles.size())))),
+                    1, kMaxDivisions);
+}
+
 /// Points on the surface of a primitive (some may lie inside openings or other primitives:
 /// the caller keeps those on the union's boundary).
 std::vector<Vec3> surface_samples(const Obstacle& shape) {
@@ -124,16 +130,16 @@ std::vector<Vec3> surface_samples(const Obstacle& shape) {
 }  // namespace
 
 bool covers_vertices(const TriangleMesh& mesh, const std::vector<ModeledPrimitive>& primitives, double tolerance) {
+  // The same points as the coverage below, so that a model accepted here reports coverage 1.
   for (const Vec3& p : mesh.vertices) {
     if (union_distance(p, primitives, tolerance) > tolerance) return false;
   }
+  bool covered = true;
+  const int max_divisions = divisions_within_budget(mesh);
   for (const auto& t : mesh.triangles) {
-    const Vec3& a = mesh.vertices[t[0]];
-    const Vec3& b = mesh.vertices[t[1]];
-    const Vec3& c = mesh.vertices[t[2]];
-    for (const Vec3& p : {Vec3(0.5 * (a + b)), Vec3(0.5 * (b + c)), Vec3(0.5 * (c + a)), Vec3((a + b + c) / 3.0)}) {
-      if (union_distance(p, primitives, tolerance) > tolerance) return false;
-    }
+    for_triangle_samples(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], max_divisions,
+                         [&](const Vec3& p) { covered = covered && union_distance(p, primitives, tolerance) <= tolerance; });
+    if (!covered) return false;
   }
   return true;
 }
@@ -158,8 +164,7 @@ void measure_model(const TriangleMesh& mesh, const MeshSurface& surface, const M
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (used[i]) check(mesh.vertices[i]);
   }
-  const int max_divisions = std::clamp(
-      static_cast<int>(std::sqrt(2.0 * kSampleBudget / static_cast<double>(mesh.triangles.size()))), 1, kMaxDivisions);
+  const int max_divisions = divisions_within_budget(mesh);
   for (const auto& t : mesh.triangles) {
     for_triangle_samples(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], max_divisions, check);
   }

@@ -91,7 +91,9 @@ MeshModel model_mesh(const TriangleMesh& mesh, const MeshModelOptions& options) 
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const double weld = 1e-9 * std::max(1.0, (hi - lo).norm());
+  // Welding joins the copies of a vertex; it moves a vertex by less than a tenth of the tolerance.
+  const double diagonal = std::max(1.0, (hi - lo).norm());
+  const double weld = std::max(1e-12 * diagonal, std::min(1e-9 * diagonal, 0.1 * options.coverage_tolerance));
   const MeshSurface surface(mesh);
   std::vector<TriangleMesh> components = mesh_model::connected_components(mesh, weld);
   if (components.empty()) components.push_back(mesh);  // every triangle collapsed to a point: its points

@@ -90,7 +90,8 @@ Candidate split_into_boxes(const TriangleMesh& mesh, const MeshModelOptions& opt
 /// (two standing books) are merged into one wall with a gap: the space.
 void merge_slab_pairs(std::vector<ModeledPrimitive>& primitives);
 
-/// Whether every vertex, edge midpoint and centroid of `mesh` is within `tolerance` of the union.
+/// Whether every sample point of `mesh` (those of the coverage measure: vertices and a grid on
+/// each triangle) is within `tolerance` of the union.
 bool covers_vertices(const TriangleMesh& mesh, const std::vector<ModeledPrimitive>& primitives, double tolerance);
 
 /// Fills coverage, worst_outside and hausdorff_gap of `model` for `mesh` (whose surface is `surface`).
