@@ -28,6 +28,23 @@ std::uintmax_t mul_sat(std::uintmax_t a, std::uintmax_t b) {
 }
 std::uintmax_t add_sat(std::uintmax_t a, std::uintmax_t b) { return b > UINTMAX_MAX - a ? UINTMAX_MAX : a + b; }
 
+// A token of the file quoted in a message: control bytes written as \xNN, long ones cut.
+std::string shown(std::string_view token) {
+  std::string out = "'";
+  for (const char c : token.substr(0, 40)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f) {
+      const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out + (token.size() > 40 ? "...'" : "'");
+}
+
 std::string read_prefix(const std::filesystem::path& file, std::size_t bytes) {
   std::ifstream in(file, std::ios::binary);
   std::string text(bytes, '\0');
@@ -64,9 +81,16 @@ std::optional<std::string> check_stl(const std::filesystem::path& file, std::uin
 std::optional<std::string> check_ply(const std::filesystem::path& file, std::uintmax_t size, std::size_t max_triangles) {
   const std::string head = read_prefix(file, 1 << 20);
   if (head.compare(0, 3, "ply") != 0) return std::nullopt;  // assimp says what is wrong
-  const auto end = head.find("end_header");
-  // assimp 5.2.5 loops for ever over a header that does not end.
-  if (end == std::string::npos) return "PLY header without end_header in its first MiB (truncated or not a PLY)";
+  // assimp 5.2.5 loops for ever over a header that does not end: "end_header" alone on a line.
+  std::size_t end = std::string::npos;
+  for (std::size_t at = head.find("end_header"); at != std::string::npos; at = head.find("end_header", at + 1)) {
+    const std::size_t after = at + 10;
+    if (at > 0 && head[at - 1] == '\n' && (after == head.size() || head[after] == '\n' || head[after] == '\r')) {
+      end = at;
+      break;
+    }
+  }
+  if (end == std::string::npos) return "PLY header without an end_header line in its first MiB (truncated or not a PLY)";
   std::istringstream lines(head.substr(0, end));
   std::string line;
   bool binary = false;
@@ -96,7 +120,7 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       std::string count;
       words >> e.name >> count;
       if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 19)
-        return "PLY element '" + e.name + "' has an unusable count '" + count + "'";
+        return "PLY element " + shown(e.name) + " has an unusable count " + shown(count);
       e.count = std::stoull(count);
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
@@ -140,11 +164,16 @@ std::optional<std::string> check_off(const std::filesystem::path& file, std::uin
     counts.push_back(word);
   }
   if (counts.size() < 2) return std::nullopt;
-  for (const std::string& c : counts)
-    if (c.empty() || c.find_first_not_of("0123456789") != std::string::npos || c.size() > 19)
-      return std::nullopt;  // assimp says what is wrong
-  const std::uintmax_t vertices = std::stoull(counts[0]);
-  const std::uintmax_t faces = std::stoull(counts[1]);
+  // assimp reads the leading digits of a count and ignores what follows them.
+  std::array<std::uintmax_t, 2> value{};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string digits = counts[k].substr(0, counts[k].find_first_not_of("0123456789"));
+    if (digits.empty()) return std::nullopt;  // assimp says what is wrong
+    if (digits.size() > 19) return "OFF count '" + digits + "' is too large";
+    value[k] = std::stoull(digits);
+  }
+  const std::uintmax_t vertices = value[0];
+  const std::uintmax_t faces = value[1];
   if (faces > max_triangles)
     return "OFF declares " + std::to_string(faces) + " faces, more than the cap of " + std::to_string(max_triangles);
   // "x y z\n" and "3 a b c\n" take at least 6 and 8 bytes.
@@ -200,6 +229,23 @@ std::optional<std::vector<std::uintmax_t>> indices(const std::string& text) {
 // indices, send assimp 5.2.5 into a loop that allocates without end: refuse them first.
 std::optional<std::string> check_collada(const std::filesystem::path& file, std::uintmax_t size) {
   const std::string text = read_prefix(file, static_cast<std::size_t>(size));
+  // A <float_array> without a usable count, or with fewer values, makes assimp read past them.
+  for (std::size_t at = text.find("<float_array"); at != std::string::npos; at = text.find("<float_array", at + 1)) {
+    const std::size_t tag_end = text.find('>', at);
+    if (tag_end == std::string::npos) return "Collada <float_array> without the end of its tag";
+    const std::string_view tag(text.data() + at, tag_end - at);
+    const std::string count_text = attribute(tag, "count");
+    const auto count = indices(count_text);
+    if (!count || count->size() != 1) return "Collada <float_array> has an unusable count " + shown(count_text);
+    if (text[tag_end - 1] == '/') continue;
+    const std::size_t end = text.find("</float_array>", tag_end);
+    if (end == std::string::npos) return "Collada <float_array> without its closing tag";
+    std::istringstream values(text.substr(tag_end + 1, end - tag_end - 1));
+    std::uintmax_t n = 0;
+    for (std::string w; n < count->front() && values >> w;) ++n;
+    if (n < count->front())
+      return "Collada <float_array count=" + count_text + "> holds only " + std::to_string(n) + " values";
+  }
   for (const std::string kind : {"triangles", "polylist"}) {
     const std::string open = "<" + kind, close = "</" + kind + ">";
     for (std::size_t at = text.find(open); at != std::string::npos; at = text.find(open, at + 1)) {
@@ -214,7 +260,7 @@ std::optional<std::string> check_collada(const std::filesystem::path& file, std:
       const std::string_view body(text.data() + tag_end + 1, end - tag_end - 1);
       const std::string count_text = attribute(tag, "count");
       const auto count = indices(count_text);
-      if (!count || count->size() != 1) return "Collada <" + kind + "> has an unusable count '" + count_text + "'";
+      if (!count || count->size() != 1) return "Collada <" + kind + "> has an unusable count " + shown(count_text);
       std::uintmax_t stride = 0;
       for (std::size_t in = body.find("<input"); in != std::string_view::npos; in = body.find("<input", in + 1)) {
         const auto offset = indices(attribute(body.substr(in, body.find('>', in) - in), "offset"));
@@ -232,7 +278,7 @@ std::optional<std::string> check_collada(const std::filesystem::path& file, std:
       if (!p) return "Collada <" + kind + "> has a <p> entry that is not an index";
       const std::uintmax_t needed = mul_sat(corners, stride);
       if (p->size() < needed)
-        return "Collada <" + kind + " count=\"" + count_text + "\"> needs " + std::to_string(needed) +
+        return "Collada <" + kind + " count=" + count_text + "> needs " + std::to_string(needed) +
                " indices, its <p> has " + std::to_string(p->size());
     }
   }

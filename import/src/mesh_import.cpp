@@ -15,6 +15,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <system_error>
 
@@ -129,17 +130,41 @@ void report_repair(const std::string& name, const MeshRepairReport& r, std::vect
   say(r.reoriented_triangles, "triangles reoriented");
 }
 
+// Why the faces as the format read them cannot go through the post-processing, if they cannot:
+// assimp 5.2.5 (as Debian builds it, with assertions) aborts in its triangulation on a face
+// without corners (a truncated PLY gives them) and reads out of bounds on an index past the end.
+std::optional<std::string> broken_faces(const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[m];
+    if (mesh.mNumFaces > 0 && (mesh.mFaces == nullptr || mesh.mVertices == nullptr))
+      return "mesh " + std::to_string(m) + " has faces but no vertex or face data";
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr)
+        return "mesh " + std::to_string(m) + ": face " + std::to_string(f) + " has no corners (truncated file?)";
+      for (unsigned c = 0; c < face.mNumIndices; ++c)
+        if (face.mIndices[c] >= mesh.mNumVertices)
+          return "mesh " + std::to_string(m) + ": face " + std::to_string(f) + " names vertex " +
+                 std::to_string(face.mIndices[c]) + " of " + std::to_string(mesh.mNumVertices);
+    }
+  }
+  return std::nullopt;
+}
+
+// Reads the file as its format gives it, checks the faces, then post-processes: triangulated,
+// points and lines dropped, identical vertices joined. Nothing but positions is kept (normals
+// would keep STL's coincident corners apart when identical vertices are joined).
 const aiScene* read_scene(Assimp::Importer& importer, const fs::path& file) {
-  // Normals would keep STL's coincident corners apart when identical vertices are joined;
-  // nothing but positions is used.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
                                   aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
                                   aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_SortByPType |
-                         aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
-  return importer.ReadFile(file.string(), flags);
+  const aiScene* raw = importer.ReadFile(file.string(), aiProcess_ValidateDataStructure);
+  if (raw == nullptr) return nullptr;
+  if (auto why = broken_faces(*raw)) refuse(file, *why);
+  return importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_SortByPType |
+                                      aiProcess_JoinIdenticalVertices);
 }
 
 }  // namespace
@@ -159,6 +184,8 @@ ImportedMesh import_mesh(const fs::path& file, const MeshImportOptions& options)
   const aiScene* scene = nullptr;
   try {
     scene = read_scene(importer, file);
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& e) {
     refuse(file, std::string("assimp: ") + e.what());
   }

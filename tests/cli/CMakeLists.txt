@@ -99,6 +99,12 @@ add_test(NAME cli.mesh_testmodels
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_testmodels.py
                  --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 30 --all-files)
 set_tests_properties(cli.mesh_testmodels PROPERTIES TIMEOUT 300)
+# Randomly mutated cubes in every format (fixed seed) are imported or refused, never crash or hang.
+add_test(NAME cli.mesh_mutations
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_mutations.py
+                 --probe $<TARGET_FILE:rrsim_mesh_probe> --rrsim $<TARGET_FILE:rrsim>
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper14.yaml --count 1500 --seed 31)
+set_tests_properties(cli.mesh_mutations PROPERTIES TIMEOUT 300)
 # The same files with every imported object modeled (model_mesh); a few models take tens of
 # seconds on two loaded cores, so each file has 120 s and the test is labelled slow.
 add_test(NAME cli.mesh_testmodels_model

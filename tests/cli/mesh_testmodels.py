@@ -30,7 +30,7 @@ def probe(probe_exe, path, timeout, model):
     if run.returncode == 2:
         # The refusal is the last line; a third-party parser may have printed before it
         # (OpenDDL writes "nullptr returned by creating DDLNode." on its own), which is noted.
-        lines = err.splitlines()
+        lines = err.split("\n")
         if not lines or not lines[-1].startswith(path + ": "):
             return path, "bad-message", repr(err)
         note = f" (preceded by library output: {lines[:-1]!r})" if len(lines) > 1 else ""

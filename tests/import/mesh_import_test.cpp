@@ -351,6 +351,14 @@ TEST_F(MeshImportTest, PlyHeaderWithoutEndIsRefused) {
   EXPECT_NE(what.find("end_header"), std::string::npos) << what;
 }
 
+// A face without corners (as a truncated PLY gives) makes assimp's triangulation abort.
+TEST_F(MeshImportTest, FaceWithoutCornersIsRefused) {
+  std::string ply = test::ply_ascii(test::unit_cube());
+  ply.replace(ply.find("3 0 2 1"), 7, "0");  // a face of no corners
+  const std::string what = refusal(write("no_corners.ply", ply));
+  EXPECT_NE(what.find("has no corners"), std::string::npos) << what;
+}
+
 TEST_F(MeshImportTest, ColladaWithTooFewOrBrokenIndicesIsRefused) {
   const std::string text = test::collada({{"box", test::unit_cube()}}, "Z_UP");
   std::string short_p = text;
@@ -360,6 +368,9 @@ TEST_F(MeshImportTest, ColladaWithTooFewOrBrokenIndicesIsRefused) {
   std::string broken = text;
   broken[broken.find("<p>") + 4] = '\x16';
   EXPECT_NE(refusal(write("broken.dae", broken)).find("not an index"), std::string::npos);
+  std::string uncounted = text;  // assimp crashes (SIGSEGV) on a <float_array> without its count
+  uncounted.replace(uncounted.find(" count=", uncounted.find("<float_array")), 7, " cWunt=");
+  EXPECT_NE(refusal(write("uncounted.dae", uncounted)).find("<float_array> has an unusable count"), std::string::npos);
 }
 
 TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
