@@ -20,15 +20,49 @@ constexpr double kSampleSpacing = 1e-3;    // metres between mesh samples on a t
 constexpr int kMaxDivisions = 16;          // ...up to this many divisions of its longest edge...
 constexpr double kSampleBudget = 400'000;  // ...fewer on a large mesh: about this many in all
 
-/// Smallest signed distance from p to the union, stopping once within `enough`.
-double union_distance(const Vec3& p, const std::vector<ModeledPrimitive>& primitives, double enough) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const ModeledPrimitive& primitive : primitives) {
-    best = std::min(best, signed_distance(p, primitive.shape));
-    if (best <= enough) break;
+/// A sphere holding a primitive: distances from it bound the primitive's from below.
+struct Bound {
+  Vec3 center;
+  double radius;
+};
+
+Bound bound_of(const Obstacle& shape) {
+  if (const auto* ball = std::get_if<Ball>(&shape)) return {ball->center, ball->radius};
+  if (const auto* pillar = std::get_if<Pillar>(&shape)) {
+    return {pillar->point, pillar->radius + 0.5 * pillar->length.value_or(std::numeric_limits<double>::infinity())};
   }
-  return best;
+  const Wall& wall = std::get<Wall>(shape);
+  return {wall.center, 0.5 * std::sqrt(wall.size.squaredNorm() + wall.thickness * wall.thickness)};
 }
+
+/// The primitives with their bounding spheres, so that far ones are skipped.
+class Union {
+ public:
+  explicit Union(const std::vector<ModeledPrimitive>& primitives) : primitives_(primitives) {
+    for (const ModeledPrimitive& p : primitives) bounds_.push_back(bound_of(p.shape));
+  }
+
+  /// Smallest signed distance from p to the union, stopping once within `enough`.
+  double distance(const Vec3& p, double enough) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < primitives_.size(); ++i) {
+      if ((p - bounds_[i].center).norm() - bounds_[i].radius >= best) continue;
+      best = std::min(best, signed_distance(p, primitives_[i].shape));
+      if (best <= enough) break;
+    }
+    return best;
+  }
+
+  /// Whether p lies deeper than `depth` inside primitive j.
+  bool inside(const Vec3& p, std::size_t j, double depth) const {
+    if ((p - bounds_[j].center).norm() > bounds_[j].radius) return false;
+    return signed_distance(p, primitives_[j].shape) < -depth;
+  }
+
+ private:
+  const std::vector<ModeledPrimitive>& primitives_;
+  std::vector<Bound> bounds_;
+};
 
 /// Calls f on every sample point of the triangle: a barycentric grid fine enough for the spacing
 /// (the vertices included) and the centroid.
@@ -131,14 +165,15 @@ std::vector<Vec3> surface_samples(const Obstacle& shape) {
 
 bool covers_vertices(const TriangleMesh& mesh, const std::vector<ModeledPrimitive>& primitives, double tolerance) {
   // The same points as the coverage below, so that a model accepted here reports coverage 1.
+  const Union solids(primitives);
   for (const Vec3& p : mesh.vertices) {
-    if (union_distance(p, primitives, tolerance) > tolerance) return false;
+    if (solids.distance(p, tolerance) > tolerance) return false;
   }
   bool covered = true;
   const int max_divisions = divisions_within_budget(mesh);
   for (const auto& t : mesh.triangles) {
     for_triangle_samples(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], max_divisions,
-                         [&](const Vec3& p) { covered = covered && union_distance(p, primitives, tolerance) <= tolerance; });
+                         [&](const Vec3& p) { covered = covered && solids.distance(p, tolerance) <= tolerance; });
     if (!covered) return false;
   }
   return true;
@@ -150,9 +185,10 @@ void measure_model(const TriangleMesh& mesh, const MeshSurface& surface, const M
   std::size_t samples = 0;
   std::size_t covered = 0;
   double worst = 0.0;
+  const Union solids(model.primitives);
   auto check = [&](const Vec3& p) {
     ++samples;
-    const double d = union_distance(p, model.primitives, tolerance);
+    const double d = solids.distance(p, tolerance);
     if (d <= tolerance) {
       ++covered;
     } else {
@@ -180,7 +216,7 @@ void measure_model(const TriangleMesh& mesh, const MeshSurface& surface, const M
       if (std::abs(own) > 1e-9) continue;  // in an opening: not on this solid's surface
       bool hidden = false;
       for (std::size_t j = 0; j < model.primitives.size() && !hidden; ++j) {
-        hidden = j != i && signed_distance(p, model.primitives[j].shape) < -1e-9;
+        hidden = j != i && solids.inside(p, j, 1e-9);
       }
       if (hidden) continue;
       double d = surface.surface_distance(p);

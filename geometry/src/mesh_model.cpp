@@ -18,7 +18,9 @@ namespace {
 constexpr double kGoodFill = 0.7;      // below this fraction of the model's volume, try a split...
 constexpr double kSplitGain = 0.85;    // ...and take it when its volume is below this fraction
 constexpr double kLooseBox = 0.5;      // a box this empty and...
-constexpr double kPlanarShare = 0.5;   // ...this little of the area facing its axes: try CGAL's box
+constexpr double kPlanarShare = 0.5;   // ...this little of the area facing its axes: try CGAL's box,
+constexpr std::size_t kOptimalBoxTriangles = 64;  // for a component this large,
+constexpr int kOptimalBoxes = 1;                  // this many times per object (20 ms or more each)
 
 void check_indices(const TriangleMesh& mesh) {
   const int n = static_cast<int>(mesh.vertices.size());
@@ -36,7 +38,7 @@ void check_indices(const TriangleMesh& mesh) {
 }
 
 mesh_model::Candidate model_component(const TriangleMesh& component, const MeshSurface& surface,
-                                      const MeshModelOptions& options) {
+                                      const MeshModelOptions& options, int& optimal_boxes_left) {
   using namespace mesh_model;
   // The box: cheap frames first (world, principal axes, the largest face groups); CGAL's optimal
   // box only for a part those leave loose and that has no dominant planar faces.
@@ -55,7 +57,9 @@ mesh_model::Candidate model_component(const TriangleMesh& component, const MeshS
   if (const auto axes = face_axes(groups, area_of_group)) frames.push_back(*axes);
   const double volume = enclosed_volume(component);
   Box box = oriented_box(component.vertices, frames);
-  if (volume < kLooseBox * box.volume() && face_share(groups, area_of_group, box.axes) < kPlanarShare) {
+  if (optimal_boxes_left > 0 && component.triangles.size() >= kOptimalBoxTriangles &&
+      volume < kLooseBox * box.volume() && face_share(groups, area_of_group, box.axes) < kPlanarShare) {
+    --optimal_boxes_left;
     box = oriented_box(component.vertices, frames, true);
   }
   Candidate best;
@@ -97,8 +101,11 @@ MeshModel model_mesh(const TriangleMesh& mesh, const MeshModelOptions& options) 
   const MeshSurface surface(mesh);
   std::vector<TriangleMesh> components = mesh_model::connected_components(mesh, weld);
   if (components.empty()) components.push_back(mesh);  // every triangle collapsed to a point: its points
+  int optimal_boxes_left = options.optimal_boxes ? kOptimalBoxes : 0;
   for (const TriangleMesh& component : components) {
-    for (auto& p : model_component(component, surface, options).primitives) model.primitives.push_back(std::move(p));
+    for (auto& p : model_component(component, surface, options, optimal_boxes_left).primitives) {
+      model.primitives.push_back(std::move(p));
+    }
   }
   mesh_model::merge_slab_pairs(model.primitives);
   mesh_model::measure_model(mesh, surface, options, model);

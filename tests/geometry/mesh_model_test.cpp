@@ -160,6 +160,17 @@ TEST(MeshModel, SphereIsABall) {
   EXPECT_LT(model.hausdorff_gap, 1 * kMm);
 }
 
+TEST(MeshModel, OptimalBoxesOptionKeepsTheModel) {
+  MeshModelOptions options;
+  options.optimal_boxes = true;
+  const MeshModel model = model_mesh(test::read_ascii_stl(kMeshes + "sphere.stl", kMm), options);
+  ASSERT_EQ(model.primitives.size(), 1u);
+  const auto* ball = std::get_if<Ball>(&model.primitives[0].shape);
+  ASSERT_NE(ball, nullptr);
+  EXPECT_NEAR(ball->radius, 25 * kMm, 0.5 * kMm);
+  expect_covered(model);
+}
+
 TEST(MeshModel, TwoStandingBooksAreOneWallWithAThickGap) {
   const MeshModel model = model_of("books");
   ASSERT_EQ(model.primitives.size(), 1u);

@@ -15,6 +15,10 @@ namespace rrsim {
 /// Settings of the modeling.
 struct MeshModelOptions {
   double coverage_tolerance = 1e-4;  ///< metres a mesh point may lie outside the model
+  /// Also try CGAL's optimal oriented box on an object's largest loose part that has no dominant
+  /// planar faces (an organic shape): 20 ms to seconds per part, so off on the fast path, where
+  /// the boxes come from the world axes, the principal axes and the largest face groups.
+  bool optimal_boxes = false;
 };
 
 /// One primitive of a model with what it stands for ("slab", "books gap", ...).
