@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -101,16 +102,17 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
     std::uintmax_t properties = 0;
   };
   std::vector<Element> elements;
-  auto type_size = [](const std::string& type) -> std::uintmax_t {
-    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
-    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-    if (type == "double" || type == "float64") return 8;
-    return 4;
-  };
+  // Bytes of each PLY scalar type; a header naming anything else sends assimp into a loop.
+  const std::map<std::string, std::uintmax_t> type_size{
+      {"char", 1},  {"uchar", 1},  {"int8", 1},  {"uint8", 1},  {"short", 2},   {"ushort", 2},
+      {"int16", 2}, {"uint16", 2}, {"int", 4},   {"uint", 4},   {"int32", 4},   {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  std::getline(lines, line);  // "ply"
   while (std::getline(lines, line)) {
     std::istringstream words(line);
     std::string key;
     words >> key;
+    // Other lines (comments, and free text some exporters write) assimp skips.
     if (key == "format") {
       std::string kind;
       words >> kind;
@@ -124,11 +126,15 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       e.count = std::stoull(count);
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
-      std::string type;
+      std::string type, entry;
       words >> type;
       // A list stores its length first, then at least one entry for faces; count only the length.
-      if (type == "list") words >> type;
-      elements.back().fixed_bytes += type_size(type);
+      if (type == "list") {
+        words >> type >> entry;
+        if (type_size.count(entry) == 0) return "PLY property type " + shown(entry) + " unknown";
+      }
+      if (type_size.count(type) == 0) return "PLY property type " + shown(type) + " unknown";
+      elements.back().fixed_bytes += type_size.at(type);
       ++elements.back().properties;
     }
   }
@@ -149,38 +155,52 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
   return std::nullopt;
 }
 
-// OFF: an optional "OFF" keyword, then "vertices faces edges".
+// OFF: a keyword line ("OFF", "COFF", ...), then "vertices faces edges", the vertex lines and the
+// face lines "n i1 .. in". assimp reserves what the counts say, so they are checked first, and
+// a face of more corners than the file has vertices is refused (assimp reads on for ever).
 std::optional<std::string> check_off(const std::filesystem::path& file, std::uintmax_t size, std::size_t max_triangles) {
-  std::istringstream text(read_prefix(file, 4096));
-  std::string word;
-  std::vector<std::string> counts;
-  while (counts.size() < 2 && text >> word) {
-    if (word[0] == '#') {
-      std::string rest;
-      std::getline(text, rest);
-      continue;
+  std::istringstream text(read_prefix(file, static_cast<std::size_t>(size)));
+  std::string line;
+  auto next_line = [&](std::string& out) {
+    while (std::getline(text, out)) {
+      const auto first = out.find_first_not_of(" \t\r");
+      if (first != std::string::npos && out[first] != '#') return true;
     }
-    if (word.find("OFF") != std::string::npos) continue;
-    counts.push_back(word);
+    return false;
+  };
+  // assimp reads the leading digits of a number and ignores what follows them.
+  auto leading = [](const std::string& word) -> std::optional<std::uintmax_t> {
+    const std::string digits = word.substr(0, word.find_first_not_of("0123456789"));
+    if (digits.empty()) return std::nullopt;
+    if (digits.size() > 19) return UINTMAX_MAX;
+    return std::stoull(digits);
+  };
+  std::vector<std::string> counts;
+  while (counts.size() < 2 && next_line(line)) {
+    std::istringstream words(line);
+    for (std::string w; counts.size() < 2 && words >> w;)
+      if (w.find("OFF") == std::string::npos) counts.push_back(w);
   }
   if (counts.size() < 2) return std::nullopt;
-  // assimp reads the leading digits of a count and ignores what follows them.
-  std::array<std::uintmax_t, 2> value{};
-  for (std::size_t k = 0; k < 2; ++k) {
-    const std::string digits = counts[k].substr(0, counts[k].find_first_not_of("0123456789"));
-    if (digits.empty()) return std::nullopt;  // assimp says what is wrong
-    if (digits.size() > 19) return "OFF count '" + digits + "' is too large";
-    value[k] = std::stoull(digits);
-  }
-  const std::uintmax_t vertices = value[0];
-  const std::uintmax_t faces = value[1];
-  if (faces > max_triangles)
-    return "OFF declares " + std::to_string(faces) + " faces, more than the cap of " + std::to_string(max_triangles);
+  const auto vertices = leading(counts[0]), faces = leading(counts[1]);
+  if (!vertices || !faces) return std::nullopt;  // assimp says what is wrong
+  if (*faces > max_triangles)
+    return "OFF declares " + std::to_string(*faces) + " faces, more than the cap of " + std::to_string(max_triangles);
   // "x y z\n" and "3 a b c\n" take at least 6 and 8 bytes.
-  const std::uintmax_t needed = add_sat(mul_sat(vertices, 6), mul_sat(faces, 8));
+  const std::uintmax_t needed = add_sat(mul_sat(*vertices, 6), mul_sat(*faces, 8));
   if (needed > size)
-    return "OFF declares " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+    return "OFF declares " + std::to_string(*vertices) + " vertices and " + std::to_string(*faces) +
            " faces, more than its " + std::to_string(size) + " bytes can hold (truncated)";
+  for (std::uintmax_t v = 0; v < *vertices && next_line(line);) ++v;
+  for (std::uintmax_t f = 0; f < *faces && next_line(line); ++f) {
+    std::istringstream words(line);
+    std::string w;
+    words >> w;
+    const auto corners = leading(w);
+    if (corners && *corners > std::max<std::uintmax_t>(*vertices, 3))
+      return "OFF face " + std::to_string(f) + " has " + std::to_string(*corners) + " corners, more than the " +
+             std::to_string(*vertices) + " vertices";
+  }
   return std::nullopt;
 }
 

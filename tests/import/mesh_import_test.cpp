@@ -373,6 +373,15 @@ TEST_F(MeshImportTest, ColladaWithTooFewOrBrokenIndicesIsRefused) {
   EXPECT_NE(refusal(write("uncounted.dae", uncounted)).find("<float_array> has an unusable count"), std::string::npos);
 }
 
+TEST_F(MeshImportTest, PlyUnknownTypeAndOffFaceOfTooManyCornersAreRefused) {
+  std::string ply = test::ply_ascii(test::unit_cube());
+  ply.replace(ply.find("property float y"), 16, "property flqat y");
+  EXPECT_NE(refusal(write("type.ply", ply)).find("PLY property type 'flqat' unknown"), std::string::npos);
+  std::string off = test::off_text(test::unit_cube());
+  off.replace(off.rfind("\n3 "), 3, "\n999999999993 ");
+  EXPECT_NE(refusal(write("corners.off", off)).find("999999999993 corners"), std::string::npos);
+}
+
 TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
   const std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
                           "property float y\nproperty float z\nelement face 10\nproperty list uchar int "
