@@ -5,38 +5,19 @@
 #include "rrsim/export/scene_writer.hpp"
 #include "rrsim/geometry/mesh_model.hpp"
 #include "rrsim/import/input_error.hpp"
-#include "rrsim/import/mesh_import.hpp"
+#include "rrsim/import/mesh_file_model.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <cctype>
-#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <set>
 #include <sstream>
-#include <stdexcept>
 #include <variant>
 #include <vector>
 
 namespace rrsim::cli {
 namespace {
-
-struct ObjectModel {
-  std::string name;
-  std::size_t triangles = 0;
-  MeshModel model;
-  std::vector<std::string> primitive_names;
-};
-
-/// A readable obstacle name stem: letters, digits and underscores of the object's name.
-std::string stem_of(const std::string& name, std::size_t index) {
-  std::string stem;
-  for (const char c : name) stem += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  if (stem.empty()) stem = "object" + std::to_string(index + 1);
-  return stem;
-}
 
 std::string mm(double metres) {
   std::ostringstream text;
@@ -162,39 +143,20 @@ int run_model(const ModelOptions& options) {
   if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
     throw InputError(options.mesh, 0, "--scale", "expected a positive finite number, got " + std::to_string(options.scale));
   }
-  const auto start = std::chrono::steady_clock::now();
   MeshImportOptions import_options;
   import_options.scale = options.scale;
-  const ImportedMesh imported = import_mesh(options.mesh, import_options);
-  std::vector<ObjectModel> objects;
+  const MeshFileModel file = model_mesh_file(options.mesh, import_options);
   std::vector<NamedObstacle> obstacles;
-  std::set<std::string> used;
-  for (std::size_t i = 0; i < imported.objects.size(); ++i) {
-    const MeshObject& object = imported.objects[i];
-    ObjectModel result;
-    result.name = object.name.empty() ? "object" + std::to_string(i + 1) : object.name;
-    result.triangles = object.mesh.triangles.size();
-    try {
-      result.model = model_mesh(object.mesh);
-    } catch (const std::invalid_argument& error) {
-      throw InputError(options.mesh, 0, "objects[" + std::to_string(i) + "]", error.what());
+  for (const ObjectModel& object : file.objects) {
+    for (std::size_t k = 0; k < object.model.primitives.size(); ++k) {
+      obstacles.push_back({object.primitive_names[k], object.model.primitives[k].shape});
     }
-    std::string stem = stem_of(object.name, i);
-    while (used.count(stem + "_1") > 0) stem += "_";
-    for (std::size_t k = 0; k < result.model.primitives.size(); ++k) {
-      const std::string name = stem + "_" + std::to_string(k + 1);
-      used.insert(name);
-      result.primitive_names.push_back(name);
-      obstacles.push_back({name, result.model.primitives[k].shape});
-    }
-    objects.push_back(std::move(result));
   }
   if (!options.out.empty()) write_output(options.out, obstacles_to_yaml(obstacles));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {
-    print_json(options, objects, imported.warnings, seconds);
+    print_json(options, file.objects, file.warnings, file.seconds);
   } else {
-    print_text(options, objects, imported.warnings, seconds);
+    print_text(options, file.objects, file.warnings, file.seconds);
   }
   return 0;
 }

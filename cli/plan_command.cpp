@@ -49,10 +49,6 @@ int run_plan(const PlanOptions& options) {
   const Scene scene = load_scene(options.scene);
   if (!scene.start) throw InputError(scene.source, 0, "start", "plan needs a start configuration (start: {q: [...]})");
   if (!scene.goal) throw InputError(scene.source, 0, "goal", "plan needs a goal");
-  if (!scene.meshes.empty()) {
-    throw InputError(scene.source, 0, "obstacles",
-                     "mesh obstacle '" + scene.meshes.front().name + "' is not supported yet");
-  }
   PathOptions plan;
   plan.method = options.method;
   plan.step = options.step;

@@ -29,10 +29,6 @@ struct SolveOptions {
 int run_solve(const SolveOptions& options) {
   const Scene scene = load_scene(options.scene);
   if (!scene.goal) throw InputError(scene.source, 0, "goal", "solve needs a goal");
-  if (!scene.meshes.empty()) {
-    throw InputError(scene.source, 0, "obstacles",
-                     "mesh obstacle '" + scene.meshes.front().name + "' is not supported yet");
-  }
   IkOptions ik;
   ik.method = options.method;
   ik.all = options.all;

@@ -9,6 +9,8 @@ rrsim_add_layer(import
     src/result_files.cpp
     src/mesh_import.cpp
     src/mesh_file_limits.cpp
+    src/mesh_file_model.cpp
+    src/scene_meshes.cpp
   PUBLIC_DEPENDS rrsim::kinematics
   PRIVATE_DEPENDS yaml-cpp ${urdfdom_LIBRARIES} nlohmann_json::nlohmann_json assimp::assimp)
 target_include_directories(rrsim_import PRIVATE ${urdfdom_INCLUDE_DIRS})

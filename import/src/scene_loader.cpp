@@ -10,6 +10,7 @@
 
 #include "rrsim/import/input_error.hpp"
 #include "rrsim/import/urdf_import.hpp"
+#include "scene_meshes.hpp"
 #include "scene_obstacles.hpp"
 #include "yaml_fields.hpp"
 
@@ -253,8 +254,14 @@ std::size_t find_wall(const Field& field, const Scene& scene) {
     return k;
   }
   for (const MeshObstacle& mesh : scene.meshes) {
-    if (mesh.name == name)
-      field.fail("obstacle '" + name + "' is a mesh; a passage needs a wall (type hole, gap or wall)");
+    if (mesh.name != name) continue;
+    std::string walls;
+    for (const std::size_t k : mesh.primitives) {
+      const auto* wall = std::get_if<Wall>(&scene.obstacles[k].shape);
+      if (wall != nullptr && !wall->openings.empty()) walls += (walls.empty() ? "" : ", ") + scene.obstacles[k].name;
+    }
+    field.fail("obstacle '" + name + "' is a mesh; a passage names one of its modeled walls with an opening: " +
+               (walls.empty() ? "(it has none)" : walls));
   }
   std::string names;
   for (const NamedObstacle& obstacle : scene.obstacles) names += (names.empty() ? "" : ", ") + obstacle.name;
@@ -346,6 +353,7 @@ Scene parse_scene(std::string_view text, const fs::path& file) {
     detail::SceneObstacles read = detail::read_obstacles(*obstacles, folder);
     scene.obstacles = std::move(read.solids);
     scene.meshes = std::move(read.meshes);
+    detail::model_scene_meshes(scene);
   }
   if (const auto goal = scene_map.find("goal")) scene.goal = read_goal(*goal);
   if (const auto start = scene_map.find("start")) scene.start = read_start(*start, scene.robot);

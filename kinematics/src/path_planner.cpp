@@ -64,7 +64,7 @@ bool inside_extent(const Wall& wall, const Vec3& p) {
 class Planner {
  public:
   Planner(const Scene& scene, const PathOptions& options)
-      : scene_(scene), options_(options), ws_(scene.robot), rng_(options.seed), started_(Clock::now()),
+      : scene_(scene), options_(options), search_motion_(options.motion), ws_(scene.robot), rng_(options.seed), started_(Clock::now()),
         last_report_(started_), checks_left_(options.max_checks) {
     // Every link against every obstacle and every non-adjacent link: one-sided rows, zero while clear.
     const int n = scene.robot.dof();
@@ -76,6 +76,7 @@ class Planner {
     contact_jacobian_.resize(contacts_.rows(), n);
     jacobian_.resize(3, n);
     pull_.resize(n);
+    search_motion_.meshes = false;
   }
 
   /// Connects qa to qb by straight segments, appending the waypoints after qa (qb last).
@@ -87,7 +88,7 @@ class Planner {
       return false;
     }
     --checks_left_;
-    const MotionCheck check = check_motion(scene_, ws_, qa, qb, options_.motion);
+    const MotionCheck check = check_motion(scene_, ws_, qa, qb, search_motion_);
     if (check.valid) {
       out.push_back(qb);
       return true;
@@ -190,7 +191,7 @@ class Planner {
         why << "the body lags " << lag << " m behind its own track";
         check.problem = why.str();
       } else {
-        check = check_motion(scene_, ws_, q, next, options_.motion);
+        check = check_motion(scene_, ws_, q, next, search_motion_);
       }
       if (check.valid) {
         out.push_back(next);
@@ -219,7 +220,7 @@ class Planner {
     while (true) {
       report("straightening towards the start, " + std::to_string(out.size()) + " waypoints");
       if (out_of_time()) return false;
-      if (check_motion(scene_, ws_, q, target, options_.motion).valid) {
+      if (check_motion(scene_, ws_, q, target, search_motion_).valid) {
         out.push_back(target);
         return true;
       }
@@ -228,7 +229,7 @@ class Planner {
       const Eigen::VectorXd aim = from + a * (target - from);
       Eigen::VectorXd next = q;
       track(none, no_body, 0.0, aim, 0.0, next, 1.0, 0.0);
-      if (check_motion(scene_, ws_, q, next, options_.motion).valid) {
+      if (check_motion(scene_, ws_, q, next, search_motion_).valid) {
         out.push_back(next);
         q = next;
         alpha = a;
@@ -247,7 +248,7 @@ class Planner {
   std::string last_problem() const { return last_problem_; }
 
   bool valid(const Eigen::VectorXd& q) {
-    return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false}).valid;
+    return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false}).valid;
   }
 
  private:
@@ -443,6 +444,8 @@ class Planner {
 
   const Scene& scene_;
   const PathOptions& options_;
+  // The search lets a mesh's conservative primitives stand for it; measure() checks the mesh too.
+  MotionOptions search_motion_;
   KinematicsWorkspace ws_;
   std::mt19937_64 rng_;
   Clock::time_point started_, last_report_;

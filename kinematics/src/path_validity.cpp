@@ -28,7 +28,7 @@ MotionCheck check_motion(const Scene& scene, KinematicsWorkspace& ws, const Eige
   const std::vector<double> levers = motion_levers(scene.robot);
   const double bound = motion_bound(levers, qa, qb);
   const int steps = std::max(1, static_cast<int>(std::ceil(bound / options.max_move)));
-  const ValidityOptions path_validity{.require_goal = false, .require_passages = false};
+  const ValidityOptions path_validity{.require_goal = false, .require_passages = false, .meshes = options.meshes};
   MotionCheck result;
   result.min_clearance = std::numeric_limits<double>::infinity();
   result.mesh_clearance = std::numeric_limits<double>::infinity();

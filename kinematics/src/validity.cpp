@@ -80,6 +80,29 @@ void check_obstacles(const Scene& scene, const KinematicsWorkspace& ws, Validity
   }
 }
 
+// The final word on a mesh obstacle is the mesh itself, not its (conservative) model.
+void check_meshes(const Scene& scene, const KinematicsWorkspace& ws, ValidityReport& report) {
+  const double radius = scene.robot.radius;
+  const int links = scene.robot.dof() + 1;
+  report.mesh_clearance = kInf;
+  for (std::size_t k = 0; k < scene.meshes.size(); ++k) {
+    const MeshObstacle& mesh = scene.meshes[k];
+    if (!mesh.surface) continue;
+    ObstacleClearance tightest{k, kInf, 0, 0.0};
+    for (int link = 0; link < links; ++link) {
+      const double clearance = mesh.surface->distance(link_segment(ws, link)) - radius;
+      if (clearance < tightest.clearance) tightest = {k, clearance, link, 0.0};
+    }
+    report.meshes.push_back(tightest);
+    report.mesh_clearance = std::min(report.mesh_clearance, tightest.clearance);
+    if (tightest.clearance < scene.solver.margin) {
+      report.problems.push_back("L" + std::to_string(tightest.link) + " vs mesh " + mesh.name + ": clearance " +
+                                format_number(tightest.clearance) + " m below margin " +
+                                format_number(scene.solver.margin) + " m");
+    }
+  }
+}
+
 void check_self_clearance(const Scene& scene, const KinematicsWorkspace& ws, ValidityReport& report) {
   const int links = scene.robot.dof() + 1;
   report.self_clearance = kInf;
@@ -177,6 +200,7 @@ ValidityReport check_configuration(const Scene& scene, KinematicsWorkspace& ws,
   forward_kinematics(scene.robot, ws, q);
   check_limits(scene, q, options, report);
   check_obstacles(scene, ws, report);
+  if (options.meshes) check_meshes(scene, ws, report);
   check_self_clearance(scene, ws, report);
   check_goal(scene, ws, options, report);
   if (options.require_passages) check_passages(scene, ws, report);

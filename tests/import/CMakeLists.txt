@@ -13,3 +13,7 @@ rrsim_add_test(mesh_import_tests
   LIBS rrsim::import)
 add_executable(rrsim_mesh_probe mesh_probe.cpp)
 target_link_libraries(rrsim_mesh_probe PRIVATE rrsim::import rrsim_warnings)
+rrsim_add_test(scene_meshes_tests
+  SOURCES
+    scene_meshes_test.cpp
+  LIBS rrsim::import)

@@ -230,9 +230,11 @@ TEST(SharedScenes, DeskRecordsItsMeshObstacle) {
   EXPECT_DOUBLE_EQ(scene.robot.radius, 0.018);
   EXPECT_TRUE(scene.robot.base.translation().isApprox(Eigen::Vector3d(0, 0, 0.025), kTight));
   EXPECT_TRUE(scene.robot.base.linear().isApprox(Eigen::Matrix3d::Identity(), kTight));
-  EXPECT_TRUE(scene.obstacles.empty());
   ASSERT_EQ(scene.meshes.size(), 1u);
   const MeshObstacle& mesh = scene.meshes[0];
+  // The mesh's model is the scene's only obstacles (scene_meshes_test.cpp checks the model).
+  EXPECT_EQ(mesh.primitives.size(), scene.obstacles.size());
+  EXPECT_FALSE(scene.obstacles.empty());
   EXPECT_EQ(mesh.name, "desk_objects");
   EXPECT_TRUE(fs::equivalent(mesh.file, kShared / "meshes" / "desk.obj"));
   EXPECT_DOUBLE_EQ(mesh.scale, 0.001);
@@ -362,7 +364,10 @@ TEST(InlineScene, EveryFieldReads) {
   EXPECT_TRUE(scene.robot.base.translation().isApprox(Eigen::Vector3d(0.1, 0.2, 0.3), kTight));
   EXPECT_TRUE(scene.robot.base.linear().isApprox(rpy_degrees(0, 0, 90), kTight));
 
-  ASSERT_EQ(scene.obstacles.size(), 5u);
+  // Five declared solids, then the primitives modeling the mesh (a box: one slab).
+  ASSERT_EQ(scene.obstacles.size(), 6u);
+  EXPECT_EQ(scene.obstacles[5].name.rfind("m.", 0), 0u) << scene.obstacles[5].name;  // "<mesh>.<object>_<k>"
+  EXPECT_EQ(scene.meshes[0].primitives, std::vector<std::size_t>{5});
   expect_wall_frame(wall_of(scene, 0), Eigen::Vector3d(2, 0, 0));
   EXPECT_EQ(wall_of(scene, 1).model, WallModel::thick);
   const Wall& w3 = wall_of(scene, 2);

@@ -17,6 +17,7 @@ namespace rrsim {
 /// Options of check_motion().
 struct MotionOptions {
   double max_move = 1e-3;  ///< metres: the largest motion of any robot point between two checks
+  bool meshes = true;      ///< check against the mesh obstacles themselves too (validity.hpp)
 };
 
 /// What check_motion() found.

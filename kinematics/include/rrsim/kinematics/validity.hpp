@@ -51,6 +51,7 @@ struct ValidityOptions {
   bool require_goal = true;      ///< false along a path: the goal-pose condition is dropped
   bool require_passages = true;  ///< false along a path: the arm leaves its openings on the way
   double limit_slack = 1e-9; ///< radians allowed beyond a joint limit (round-off)
+  bool meshes = true;            ///< false: a mesh's (conservative) primitives stand for it, as in a search; final checks keep it
 };
 
 /// Runs the whole validity test of `q` (radians) against `scene`; fills `ws` by FK.
