@@ -506,33 +506,64 @@ const char* to_string(PathMethod method) {
   return method == PathMethod::pull_back ? "pull-back" : "waypoints";
 }
 
+// The first link that crosses the wall's mid-plane within its extent (so through an opening,
+// on a valid path), or -1.
+int threading_link(const Wall& wall, const KinematicsWorkspace& ws) {
+  for (std::size_t i = 0; i + 1 < ws.points.size(); ++i) {
+    const double sa = wall.normal.dot(ws.points[i] - wall.center), sb = wall.normal.dot(ws.points[i + 1] - wall.center);
+    if ((sa < 0.0) == (sb < 0.0)) continue;
+    if (inside_extent(wall, ws.points[i] + (sa / (sa - sb)) * (ws.points[i + 1] - ws.points[i]))) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::VectorXd>& waypoints) {
   std::vector<PathEvent> events;
   const Chain& chain = scene.robot;
   const int n = chain.dof();
+  // Crossings are found on the motion itself, sampled so that no robot point moves more than
+  // 5 mm between samples (path_validity.hpp's bound), not on the straight line between waypoints.
+  constexpr double kSampleMove = 5e-3;
+  const std::vector<double> levers = motion_levers(chain);
   KinematicsWorkspace before(chain), after(chain);
-  for (std::size_t k = 1; k < waypoints.size(); ++k) {
-    forward_kinematics(chain, before, waypoints[k - 1]);
-    forward_kinematics(chain, after, waypoints[k]);
+  std::vector<int> threading(scene.obstacles.size(), -1);
+  if (!waypoints.empty()) {
+    forward_kinematics(chain, before, waypoints.front());
     for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
-      const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
-      if (!wall) continue;
-      for (int i = 2; i <= n + 1; ++i) {
-        const Vec3& a = before.points[static_cast<std::size_t>(i)];
-        const Vec3& b = after.points[static_cast<std::size_t>(i)];
-        const double sa = wall->normal.dot(a - wall->center), sb = wall->normal.dot(b - wall->center);
-        if ((sa < 0.0) == (sb < 0.0)) continue;
-        const Vec3 x = a + (sa / (sa - sb)) * (b - a);
-        if (!inside_extent(*wall, x)) continue;
-        std::ostringstream text;
-        if (i == n + 1) {
-          text << "tool";
-        } else {
-          text << "J" << i;
+      if (const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape)) threading[o] = threading_link(*wall, before);
+    }
+  }
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    const Eigen::VectorXd& qa = waypoints[k - 1];
+    const Eigen::VectorXd& qb = waypoints[k];
+    const int steps = std::max(1, static_cast<int>(std::ceil(motion_bound(levers, qa, qb) / kSampleMove)));
+    forward_kinematics(chain, before, qa);
+    for (int step = 1; step <= steps; ++step) {
+      forward_kinematics(chain, after, qa + (static_cast<double>(step) / steps) * (qb - qa));
+      for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+        const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
+        if (!wall) continue;
+        const std::string& name = scene.obstacles[o].name;
+        bool joint_crossed = false;
+        for (int i = 2; i <= n + 1; ++i) {
+          const Vec3& a = before.points[static_cast<std::size_t>(i)];
+          const Vec3& b = after.points[static_cast<std::size_t>(i)];
+          const double sa = wall->normal.dot(a - wall->center), sb = wall->normal.dot(b - wall->center);
+          if ((sa < 0.0) == (sb < 0.0)) continue;
+          if (!inside_extent(*wall, a + (sa / (sa - sb)) * (b - a))) continue;
+          joint_crossed = true;
+          events.push_back({k, (i == n + 1 ? std::string("tool") : "J" + std::to_string(i)) + " passed through " + name});
         }
-        text << " passed through " << scene.obstacles[o].name;
-        events.push_back({k, text.str()});
+        // A link can also slide into or out of an opening across the wall's edge (a gap is open
+        // at its ends): the threading link changes with no joint passing through.
+        const int now = threading_link(*wall, after);
+        if (now != threading[o] && !joint_crossed) {
+          events.push_back({k, now >= 0 ? "L" + std::to_string(now) + " entered " + name + " across its edge"
+                                        : "L" + std::to_string(threading[o]) + " left " + name + " across its edge"});
+        }
+        threading[o] = now;
       }
+      std::swap(before, after);
     }
   }
   return events;

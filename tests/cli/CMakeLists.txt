@@ -79,11 +79,17 @@ foreach(stem paper12 paper14)
                    --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml)
   set_tests_properties(cli.plan_passes_rrcheck.${stem} PROPERTIES TIMEOUT 300)
 endforeach()
+# The desk must get a path too; its goal lies beside the books, so the path may cross no wall.
+add_test(NAME cli.plan_passes_rrcheck.desk
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
+                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                 --scene ${PROJECT_SOURCE_DIR}/samples/desk.yaml --events-optional)
+set_tests_properties(cli.plan_passes_rrcheck.desk PROPERTIES TIMEOUT 300)
 # The other samples (`six` has no path yet): a path they get passes rrcheck; without one, rrsim
 # must say so (exit 1) and write nothing.
 foreach(scene ${sample_scenes})
   get_filename_component(stem ${scene} NAME_WE)
-  if(stem STREQUAL "paper12" OR stem STREQUAL "paper14")
+  if(stem STREQUAL "paper12" OR stem STREQUAL "paper14" OR stem STREQUAL "desk")
     continue()
   endif()
   add_test(NAME cli.plan_passes_rrcheck.${stem}

@@ -16,6 +16,8 @@ def main():
     ap.add_argument("--python", default=sys.executable)
     ap.add_argument("--allow-no-path", action="store_true",
                     help="a scene rrsim cannot plan yet: then exit 1 saying 'no path' and no file written also pass")
+    ap.add_argument("--events-optional", action="store_true",
+                    help="the path may cross no wall (the desk's goal lies beside the books, not between them)")
     ap.add_argument("plan_args", nargs="*")
     args = ap.parse_args()
     folder = tempfile.mkdtemp()
@@ -32,7 +34,7 @@ def main():
         return 1
     with open(out) as f:
         doc = json.load(f)
-    if doc.get("format") != "rrsim-path/1" or len(doc["waypoints"]) < 2 or not doc["events"]:
+    if doc.get("format") != "rrsim-path/1" or len(doc["waypoints"]) < 2 or (not doc["events"] and not args.events_optional):
         print("path file malformed")
         return 1
     times = [w["t"] for w in doc["waypoints"]]

@@ -73,6 +73,9 @@ TEST(PathPlanner, StraightMoveWhenNothingIsInTheWay) {
   Eigen::VectorXd goal = *scene.start;
   goal[1] = 0.3;
   goal[3] = -0.2;
+  // plan_path(scene, goal_q) takes a valid goal configuration: the scene's goal is its tool pose.
+  const Eigen::Isometry3d tool = tool_pose(scene.robot, goal);
+  scene.goal = Goal{tool.translation(), Eigen::Matrix3d(tool.linear())};
   for (PathMethod method : {PathMethod::pull_back, PathMethod::waypoints}) {
     PathOptions options;
     options.method = method;
