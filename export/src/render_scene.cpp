@@ -95,6 +95,11 @@ void legend(cv::Mat& canvas, SceneSheet& sheet, double x, double y, double width
   entry("wall with an opening along the line of sight", block(style.wall, style.hidden_opening_alpha, OkabeIto::blue));
   entry("ball", block(OkabeIto::yellow, style.obstacle_alpha, blend(OkabeIto::yellow, Rgb{}, 0.45)));
   entry("pillar (band of its diameter)", block(style.pillar, style.obstacle_alpha, blend(style.pillar, Rgb{}, 0.4)));
+  if (!scene.meshes.empty()) {
+    entry("mesh obstacle itself: outline of its silhouette (its primitives drawn as above)", [&](cv::Point c) {
+      cv::rectangle(canvas, c - cv::Point(20, 9), c + cv::Point(20, 9), bgr(style.mesh_outline), 1, cv::LINE_AA);
+    });
+  }
   entry("tightest clearance: ring of link radius + clearance", [&](cv::Point c) {
     cv::circle(canvas, c, 9, bgr(style.clearance), 3, cv::LINE_AA);
   });
