@@ -62,15 +62,10 @@ mesh_model::Candidate model_component(const TriangleMesh& component, const MeshS
     --optimal_boxes_left;
     box = oriented_box(component.vertices, frames, true);
   }
-  Candidate best;
-  const Wall wall = box_wall(box);
-  best.volume = primitive_volume(wall);
-  best.primitives.push_back({wall, "slab"});
+  Candidate best = cover_part(component.vertices, box);
   auto consider = [&](Candidate c) {
     if (c.volume < best.volume) best = std::move(c);
   };
-  consider(fit_ball(component.vertices, box));
-  for (int axis = 0; axis < 3; ++axis) consider(fit_pillar(component.vertices, box, axis));
   for (int axis = 0; axis < 3; ++axis) {
     if (auto slab = fit_slab(component, box, axis, surface, options)) consider(std::move(*slab));
   }

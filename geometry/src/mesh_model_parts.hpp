@@ -86,6 +86,10 @@ std::optional<Candidate> fit_slab(const TriangleMesh& mesh, const Box& box, int 
 /// axes where the summed volume of the parts' boxes drops most, recursively.
 Candidate split_into_boxes(const TriangleMesh& mesh, const MeshModelOptions& options);
 
+/// The smallest of the convex primitives covering the points in `box`: the box as a slab, the
+/// ball, or a pillar along one of its axes.
+Candidate cover_part(const std::vector<Vec3>& points, const Box& box);
+
 /// Plain slabs that stand side by side with aligned faces and a narrow space between them
 /// (two standing books) are merged into one wall with a gap: the space.
 void merge_slab_pairs(std::vector<ModeledPrimitive>& primitives);

@@ -175,19 +175,6 @@ double side_cost(const std::vector<Polygon>& part, const std::vector<double>& ar
   return cost;
 }
 
-/// The smallest of the convex primitives covering the points.
-Candidate cover_part(const std::vector<Vec3>& points, const Box& box) {
-  Candidate best;
-  const Wall wall = box_wall(box);
-  best.volume = primitive_volume(wall);
-  best.primitives.push_back({wall, "slab"});
-  auto consider = [&](Candidate c) {
-    if (c.volume < best.volume) best = std::move(c);
-  };
-  consider(fit_ball(points, box));
-  for (int axis = 0; axis < 3; ++axis) consider(fit_pillar(points, box, axis));
-  return best;
-}
 
 void split(const std::vector<Polygon>& part, int depth, Candidate& out) {
   const std::vector<Vec3> points = points_of(part);
@@ -269,6 +256,19 @@ void split(const std::vector<Polygon>& part, int depth, Candidate& out) {
 }
 
 }  // namespace
+
+Candidate cover_part(const std::vector<Vec3>& points, const Box& box) {
+  Candidate best;
+  const Wall wall = box_wall(box);
+  best.volume = primitive_volume(wall);
+  best.primitives.push_back({wall, "slab"});
+  auto consider = [&](Candidate c) {
+    if (c.volume < best.volume) best = std::move(c);
+  };
+  consider(fit_ball(points, box));
+  for (int axis = 0; axis < 3; ++axis) consider(fit_pillar(points, box, axis));
+  return best;
+}
 
 Candidate split_into_boxes(const TriangleMesh& mesh, const MeshModelOptions& /*options*/) {
   std::vector<Polygon> part;
