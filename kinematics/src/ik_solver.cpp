@@ -3,6 +3,7 @@
 #include "rrsim/kinematics/backbone.hpp"
 #include "rrsim/kinematics/passage_choice.hpp"
 #include "rrsim/kinematics/pose_solver.hpp"
+#include "rrsim/geometry/clearance.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -331,6 +332,22 @@ IkResult solve_ik(const Scene& scene, const IkOptions& options) {
       why.precision(4);
       why << "the goal position is " << distance << " m from the base, beyond the robot's reach of "
           << scene.robot.reach() << " m";
+      out.failure = why.str();
+      out.method = method_name(options.method);
+      out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
+      return out;
+    }
+  }
+  if (scene.goal) {
+    // The tool tip carries a ball of the link radius: no solution can put it nearer an obstacle.
+    for (const NamedObstacle& obstacle : scene.obstacles) {
+      const double distance = signed_distance(scene.goal->position, obstacle.shape);
+      if (distance >= scene.robot.radius + scene.solver.margin) continue;
+      std::ostringstream why;
+      why.precision(4);
+      why << "L" << scene.robot.dof() << " vs " << obstacle.name << ": the goal position lies "
+          << (distance < 0.0 ? "inside it, " + std::to_string(-distance) + " m deep" : std::to_string(distance) + " m from it")
+          << ", closer than the link radius " << scene.robot.radius << " m plus the margin " << scene.solver.margin << " m";
       out.failure = why.str();
       out.method = method_name(options.method);
       out.solve_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count();
