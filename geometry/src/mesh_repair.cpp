@@ -1,6 +1,7 @@
 #include "rrsim/geometry/mesh_repair.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -64,13 +65,18 @@ std::size_t count_non_manifold_edges(const std::vector<Polygon>& polygons) {
 }
 
 // Each closed component with a negative volume is reversed; when the whole mesh is closed CGAL
-// decides the nesting (a void inside a solid faces inward).
+// decides the nesting (a void inside a solid faces inward) where it can.
 void orient_outward(Mesh& mesh, MeshRepairReport& report) {
   auto component = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:component", 0).first;
   report.components = PMP::connected_components(mesh, component);
   if (report.closed) {
-    PMP::orient_to_bound_a_volume(mesh);
-    return;
+    // CGAL requires a mesh free of self-intersections here and asserts on some that are not
+    // (a folded mutant); such a mesh is oriented component by component as an open one is.
+    try {
+      PMP::orient_to_bound_a_volume(mesh);
+      return;
+    } catch (const CGAL::Failure_exception&) {
+    }
   }
   std::vector<bool> has_border(report.components, false);
   std::vector<double> volume(report.components, 0.0);
