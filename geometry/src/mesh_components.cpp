@@ -13,7 +13,9 @@ namespace {
 
 struct CellHash {
   std::size_t operator()(const std::array<std::int64_t, 3>& c) const {
-    return static_cast<std::size_t>(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+    // Unsigned arithmetic: far cells (huge coordinates) wrap instead of overflowing.
+    const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); };
+    return static_cast<std::size_t>(u(c[0]) * 73856093u ^ u(c[1]) * 19349663u ^ u(c[2]) * 83492791u);
   }
 };
 
