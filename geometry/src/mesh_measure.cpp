@@ -69,7 +69,8 @@ class Union {
 template <typename F>
 void for_triangle_samples(const Vec3& a, const Vec3& b, const Vec3& c, int max_divisions, F&& f) {
   const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-  const int k = std::clamp(static_cast<int>(std::ceil(longest / kSampleSpacing)), 1, max_divisions);
+  // Clamped as a double first: a huge triangle's count would not fit an int.
+  const int k = static_cast<int>(std::clamp(std::ceil(longest / kSampleSpacing), 1.0, static_cast<double>(max_divisions)));
   for (int i = 0; i <= k; ++i) {
     for (int j = 0; i + j <= k; ++j) {
       if ((i == 0 && j == 0) || i == k || j == k) continue;  // the vertices: checked once each

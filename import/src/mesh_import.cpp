@@ -97,6 +97,11 @@ TriangleMesh node_mesh(const fs::path& file, const aiScene& scene, const NodeIns
       const Vec3 p_W = X_WN * Vec3(p.x, p.y, p.z);
       if (!p_W.allFinite())
         refuse(file, "object '" + name + "': vertex " + std::to_string(v) + " has a coordinate that is not finite");
+      // The bound of every length in a scene file (spec section 2), in metres after scale and pose.
+      constexpr double kFarthest = 1e6;
+      if (p_W.cwiseAbs().maxCoeff() > kFarthest)
+        refuse(file, "object '" + name + "': vertex " + std::to_string(v) + " lies " +
+                         std::to_string(p_W.cwiseAbs().maxCoeff()) + " m out, beyond 1e6 m (check the scale)");
       mesh.vertices.push_back(p_W);
     }
     for (unsigned f = 0; f < in.mNumFaces; ++f) {
