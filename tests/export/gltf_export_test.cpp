@@ -9,6 +9,8 @@
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -52,7 +54,8 @@ GltfMotion ramp(const Eigen::VectorXd& q, int steps) {
 class GltfExportTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("rrsim_gltf_" + GetParam().substr(1));
+    // One folder per process: CTest runs the cases in parallel, each in its own process.
+    dir_ = fs::temp_directory_path() / ("rrsim_gltf_" + GetParam().substr(1) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     scene_ = load_scene(kSamples / "paper14.yaml");
