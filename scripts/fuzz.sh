@@ -37,6 +37,7 @@ for line in "${lines[@]}"; do
   [[ " ${targets[*]} " == *" $target "* ]] || continue
   corpus="$build/corpus/$target"
   artifacts="$build/artifacts/$target"
+  rm -rf "$artifacts"  # this run's findings only
   mkdir -p "$corpus" "$artifacts"
   log="$build/fuzz_$target.log"
   existing=()
