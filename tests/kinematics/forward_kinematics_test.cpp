@@ -11,21 +11,11 @@
 #include <random>
 #include <stdexcept>
 
-// Counts operator new calls so that a test can show forward_kinematics and the Jacobians make
-// none per call. Replacing the global operator new is the only way to observe that from a test;
-// it counts and forwards. (Eigen's dynamic types use malloc and escape the count, but the
-// kinematics code uses none of them.)
-namespace {
-std::atomic<long> allocation_count{0};
-}  // namespace
+// forward_kinematics and the Jacobians make no allocation per call (Eigen's dynamic types use
+// malloc and escape the count, but the kinematics code uses none of them).
+#include "allocation_counter.hpp"
 
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  ++allocation_count;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+using rrsim::test::allocation_count;
 
 namespace rrsim {
 namespace {

@@ -15,26 +15,12 @@
 #include <new>
 #include <random>
 
-// Counts allocations so that a test can show the iteration makes none. operator new is counted
-// as in forward_kinematics_test.cpp; malloc too (Eigen's dynamic types call it directly), by
-// forwarding to glibc's __libc_malloc, except under a sanitizer, which owns malloc.
-namespace {
-std::atomic<long> allocation_count{0};
-}  // namespace
+// The iteration makes no allocation: operator new is counted (allocation_counter.hpp), and malloc
+// too (Eigen's dynamic types call it directly), by forwarding to glibc's __libc_malloc, except
+// under a sanitizer, which owns malloc.
+#include "allocation_counter.hpp"
 
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  ++allocation_count;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-// The nothrow form too (std::stable_sort's buffer): every new here pairs with the free below.
-[[gnu::noinline]] void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  ++allocation_count;
-  return std::malloc(size == 0 ? 1 : size);
-}
-[[gnu::noinline]] void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+using rrsim::test::allocation_count;
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
 #define RRSIM_SANITIZED 1
