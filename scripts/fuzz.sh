@@ -5,11 +5,15 @@
 # is left in BUILD/artifacts/<target>/ and belongs in tests/fuzz/regressions/<target>/ (replayed
 # by the normal build's fuzz.replay.<target> test) once the bug is fixed.
 #
+# The mutation seed is fixed (FUZZ_SEED, default 1) so that a CI run replays a prefix of the same
+# search that was run longer before committing; set FUZZ_SEED=0 for a fresh random search.
+#
 #   scripts/fuzz.sh [BUILD_DIR] [SECONDS_PER_TARGET] [TARGET ...]   (defaults: build-fuzz, 45, all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build-fuzz}
 seconds=${2:-45}
+seed=${FUZZ_SEED:-1}
 shift $(( $# > 2 ? 2 : $# ))
 wanted=("$@")
 
@@ -42,9 +46,9 @@ for line in "${lines[@]}"; do
   log="$build/fuzz_$target.log"
   existing=()
   for s in $seeds; do [ -d "$s" ] && existing+=("$s"); done
-  echo "fuzz: $target for $seconds s (seeds: ${existing[*]})"
+  echo "fuzz: $target for $seconds s, mutation seed $seed (seed inputs: ${existing[*]})"
   status=0
-  "$build/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
+  "$build/fuzz/fuzz_$target" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "${existing[@]}" >"$log" 2>&1 || status=$?
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
   found=$(find "$artifacts" -type f | wc -l)

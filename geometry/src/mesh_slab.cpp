@@ -133,6 +133,7 @@ using Segments = std::vector<std::array<Vec2, 2>>;
 /// Slots open at v = -h/2 between material on both sides, free in every section.
 std::vector<Slot> slots_at_low_edge(const Segments& segments, double w, double h, double min_size) {
   constexpr int kColumns = 512;
+  if (!(w > 0.0)) return {};  // a section without width (a degenerate, flat box) has no slots
   const double step = w / kColumns;
   std::vector<double> lowest(kColumns, std::numeric_limits<double>::infinity());
   for (const auto& [p, q] : segments) {
