@@ -2,6 +2,7 @@
 
 #include "output_file.hpp"
 
+#include "rrsim/export/render_model.hpp"
 #include "rrsim/export/scene_writer.hpp"
 #include "rrsim/geometry/mesh_model.hpp"
 #include "rrsim/import/input_error.hpp"
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <variant>
 #include <vector>
@@ -137,11 +139,51 @@ void print_json(const ModelOptions& options, const std::vector<ObjectModel>& obj
   std::cout << report.dump(2) << "\n";
 }
 
+std::string percent(double fraction) {
+  std::ostringstream text;
+  text << std::setprecision(3) << 100.0 * fraction << "%";
+  return text.str();
+}
+
+/// DIR/model.png: the primitives, named, with the mesh outlined over them, and the report.
+void render_model(const ModelOptions& options, const std::vector<View>& views, const MeshFileModel& file,
+                  std::vector<NamedObstacle> obstacles) {
+  Scene scene;
+  scene.name = std::filesystem::path(options.mesh).filename().string();
+  scene.obstacles = std::move(obstacles);
+  MeshObstacle mesh;
+  mesh.name = scene.name;
+  mesh.file = options.mesh;
+  mesh.scale = options.scale;
+  mesh.mesh = std::make_shared<const TriangleMesh>(file.mesh);
+  scene.meshes.push_back(std::move(mesh));
+  std::vector<std::string> report;
+  for (const ObjectModel& o : file.objects) {
+    std::string paragraph = o.name + " (" + std::to_string(o.triangles) + " triangles): coverage " +
+                            percent(o.model.coverage) + ", gap " + mm(o.model.hausdorff_gap) + " mm;";
+    for (std::size_t k = 0; k < o.model.primitives.size(); ++k) {
+      paragraph += " " + o.primitive_names[k] + " " + o.model.primitives[k].role + (k + 1 < o.model.primitives.size() ? "," : ".");
+    }
+    report.push_back(paragraph);
+  }
+  const std::filesystem::path dir = prepare_output_folder(options.render, "--render");
+  const std::string title = scene.name + ": " + std::to_string(file.objects.size()) + " object" +
+                            (file.objects.size() == 1 ? "" : "s") + " modeled by " +
+                            std::to_string(scene.obstacles.size()) + " primitives";
+  write_png(dir / "model.png", render_model_sheet(scene, title, report, views).image);
+}
+
 }  // namespace
 
 int run_model(const ModelOptions& options) {
   if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
     throw InputError(options.mesh, 0, "--scale", "expected a positive finite number, got " + std::to_string(options.scale));
+  }
+  std::vector<View> views;
+  try {
+    views = parse_views(options.views);
+  } catch (const std::invalid_argument& error) {
+    throw InputError("", 0, "--view", error.what());
   }
   MeshImportOptions import_options;
   import_options.scale = options.scale;
@@ -153,10 +195,12 @@ int run_model(const ModelOptions& options) {
     }
   }
   if (!options.out.empty()) write_output(options.out, obstacles_to_yaml(obstacles));
+  if (!options.render.empty()) render_model(options, views, file, obstacles);
   if (options.json) {
     print_json(options, file.objects, file.warnings, file.seconds);
   } else {
     print_text(options, file.objects, file.warnings, file.seconds);
+    if (!options.render.empty()) std::cout << "wrote " << (std::filesystem::path(options.render) / "model.png").string() << "\n";
   }
   return 0;
 }
@@ -168,6 +212,8 @@ void add_model_command(CLI::App& app, int& exit_code) {
   command->add_option("--scale", options->scale, "file units to metres (0.001 for millimetres)");
   command->add_option("--out", options->out, "write the primitives as an rrsim-scene/1 obstacle list (YAML)");
   command->add_flag("--json", options->json, "print a JSON report instead of text");
+  command->add_option("--render", options->render, "draw model.png (the primitives with the mesh outlined) into this folder");
+  command->add_option("--view", options->views, "comma-separated views of model.png: front,top,side,oblique (default all four)");
   command->callback([options, &exit_code] { exit_code = run_model(*options); });
 }
 

@@ -1,6 +1,7 @@
 #include "output_file.hpp"
 
 #include "rrsim/export/atomic_file.hpp"
+#include "rrsim/import/input_error.hpp"
 
 #include <filesystem>
 
@@ -11,6 +12,15 @@ void write_output(const std::string& file, const std::string& text) {
   std::error_code ignored;  // a folder that cannot be made shows as the write's own error
   if (!folder.empty()) std::filesystem::create_directories(folder, ignored);
   write_file_atomically(file, text);
+}
+
+std::filesystem::path prepare_output_folder(const std::filesystem::path& dir, const std::string& option) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir, 0, option, "cannot create the output folder: " + error.message());
+  }
+  return dir;
 }
 
 }  // namespace rrsim::cli

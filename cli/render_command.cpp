@@ -1,5 +1,7 @@
 #include "render_command.hpp"
 
+#include "output_file.hpp"
+
 #include "rrsim/export/render_convergence.hpp"
 #include "rrsim/export/render_path.hpp"
 #include "rrsim/export/render_scene.hpp"
@@ -19,15 +21,6 @@ struct RenderOptions {
   std::string views = "front,top,side,oblique";
   std::string out = "render";
 };
-
-std::filesystem::path prepare_dir(const std::filesystem::path& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
-    throw InputError(dir, 0, "--out", "cannot create the output folder: " + error.message());
-  }
-  return dir;
-}
 
 void say(const std::filesystem::path& file) { std::cout << "wrote " << file.string() << "\n"; }
 
@@ -54,7 +47,7 @@ int run_render(const RenderOptions& options) {
       notes.solve_us = solutions.solve_us;
     }
   }
-  const std::filesystem::path dir = prepare_dir(options.out);
+  const std::filesystem::path dir = prepare_output_folder(options.out, "--out");
   write_png(dir / "scene.png", render_scene_sheet(scene, q, notes, views).image);
   say(dir / "scene.png");
   if (!options.path.empty()) {
@@ -90,7 +83,7 @@ ConvergenceCurve curve_of(const Scene& scene, IkMethod method, const char* name,
 }  // namespace
 
 void render_solve_pictures(const Scene& scene, const IkResult& result, IkMethod method, const std::filesystem::path& dir) {
-  prepare_dir(dir);
+  prepare_output_folder(dir, "--render");
   ConfigurationNotes notes;
   Eigen::VectorXd q = scene.start.value_or(Eigen::VectorXd::Zero(scene.robot.dof()));
   if (!result.solutions.empty()) {

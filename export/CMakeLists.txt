@@ -12,7 +12,9 @@ rrsim_add_layer(export
     src/render_projection.cpp
     src/render_labels.cpp
     src/render_canvas.cpp
+    src/render_sheet_layout.cpp
     src/render_scene.cpp
+    src/render_model.cpp
     src/render_convergence.cpp
     src/render_path.cpp
     src/gltf_shapes.cpp

@@ -221,6 +221,32 @@ std::string millimetres(double metres) {
 
 }  // namespace
 
+void place_label(cv::Mat& view, const Eigen::Vector2d& origin, LabelPlacer& placer, const std::string& text,
+                 const Eigen::Vector2d& anchor, double gap, Rgb colour, double scale, const RenderStyle& style) {
+  const auto box = placer.place(anchor + origin, text_size(text, scale, 1), gap);
+  if (box) {
+    LabelBox local{box->x0 - origin.x(), box->y0 - origin.y(), box->x1 - origin.x(), box->y1 - origin.y()};
+    draw_text(view, text, local, scale, 1, colour, style.background);
+  }
+}
+
+namespace {
+
+// Each obstacle's name near its top (walls: the middle of the upper edge).
+void label_obstacles(cv::Mat& view, const Eigen::Vector2d& origin, const Scene& scene, const Projection& pr,
+                     const RenderStyle& style, LabelPlacer& placer, double scale) {
+  for (const NamedObstacle& ob : scene.obstacles) {
+    Eigen::Vector3d anchor;
+    if (const auto* w = std::get_if<Wall>(&ob.shape)) anchor = w->center + 0.5 * w->size.y() * w->v;
+    else if (const auto* b = std::get_if<Ball>(&ob.shape)) anchor = b->center + b->radius * pr.up;
+    else anchor = std::get<Pillar>(ob.shape).point;
+    place_label(view, origin, placer, ob.name, pr.to_pixel(anchor) - origin, 4.0, darker(OkabeIto::blue, 0.3), scale,
+                style);
+  }
+}
+
+}  // namespace
+
 cv::Point pt(const Eigen::Vector2d& p) { return {static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y()))}; }
 
 cv::Scalar bgr(Rgb c) { return {static_cast<double>(c.b), static_cast<double>(c.g), static_cast<double>(c.r)}; }
@@ -356,11 +382,7 @@ void draw_configuration(cv::Mat& canvas, const PixelRect& panel, const Scene& sc
     placer.block({c.x() - joint_radius, c.y() - joint_radius, c.x() + joint_radius, c.y() + joint_radius});
   }
   auto label = [&](const std::string& text, const Eigen::Vector2d& anchor, double gap, Rgb colour, double scale) {
-    const auto box = placer.place(anchor + o, text_size(text, scale, 1), gap);
-    if (box) {
-      LabelBox local{box->x0 - o.x(), box->y0 - o.y(), box->x1 - o.x(), box->y1 - o.y()};
-      draw_text(view, text, local, scale, 1, colour, style.background);
-    }
+    place_label(view, o, placer, text, anchor, gap, colour, scale, style);
   };
   if (parts.joint_labels) {
     for (int j = 1; j <= chain.dof(); ++j) {
@@ -383,15 +405,17 @@ void draw_configuration(cv::Mat& canvas, const PixelRect& panel, const Scene& sc
             px(p), ring + 3.0, darker(style.clearance, 0.35), parts.label_scale);
     }
   }
-  if (parts.obstacle_labels) {
-    for (const NamedObstacle& ob : scene.obstacles) {
-      Eigen::Vector3d anchor;
-      if (const auto* w = std::get_if<Wall>(&ob.shape)) anchor = w->center + 0.5 * w->size.y() * w->v;
-      else if (const auto* b = std::get_if<Ball>(&ob.shape)) anchor = b->center + b->radius * pr.up;
-      else anchor = std::get<Pillar>(ob.shape).point;
-      label(ob.name, px(anchor), 4.0, darker(OkabeIto::blue, 0.3), parts.label_scale);
-    }
-  }
+  if (parts.obstacle_labels) label_obstacles(view, o, scene, pr, style, placer, parts.label_scale);
+}
+
+void draw_obstacles(cv::Mat& canvas, const PixelRect& panel, const Scene& scene, const Projection& pr,
+                    const std::vector<ObstacleLayer>& layers, const RenderStyle& style, LabelPlacer& placer,
+                    double label_scale) {
+  cv::Mat view = canvas(cv::Rect(panel.x, panel.y, panel.width, panel.height));
+  const Eigen::Vector2d o(panel.x, panel.y);
+  for (const ObstacleLayer& layer : layers) composite(canvas, panel, layer);
+  draw_mesh_outlines(view, scene, pr, o, style.mesh_outline);
+  label_obstacles(view, o, scene, pr, style, placer, label_scale);
 }
 
 void draw_panel_frame(cv::Mat& canvas, const PixelRect& panel, const Projection& pr, const std::string& caption,
@@ -472,13 +496,22 @@ void draw_panel_frame(cv::Mat& canvas, const PixelRect& panel, const Projection&
 }
 
 Bounds3 scene_bounds(const Scene& scene, const std::vector<Eigen::VectorXd>& qs) {
-  Bounds3 b;
+  Bounds3 b = obstacle_bounds(scene);
   KinematicsWorkspace ws(scene.robot);
   for (const Eigen::VectorXd& q : qs) {
     forward_kinematics(scene.robot, ws, q);
     for (const Eigen::Vector3d& p : ws.points) b.add(p, scene.robot.radius);
   }
   if (scene.goal) b.add(scene.goal->position, 0.05);
+  return b;
+}
+
+Bounds3 obstacle_bounds(const Scene& scene) {
+  Bounds3 b;
+  for (const MeshObstacle& mesh : scene.meshes) {
+    if (!mesh.mesh) continue;
+    for (const Eigen::Vector3d& v : mesh.mesh->vertices) b.add(v, 0.0);
+  }
   for (const NamedObstacle& ob : scene.obstacles) {
     if (const auto* ball = std::get_if<Ball>(&ob.shape)) {
       b.add(ball->center, ball->radius);

@@ -66,6 +66,17 @@ void draw_configuration(cv::Mat& canvas, const PixelRect& panel, const Scene& sc
                         const Projection& projection, const std::vector<ObstacleLayer>& layers,
                         const RenderStyle& style, LabelPlacer& placer, const ConfigurationParts& parts);
 
+/// Draws the obstacle layers far to near, the outline of each mesh obstacle and every
+/// obstacle's name (through `placer`) into the panel of `canvas`: the picture without a robot.
+void draw_obstacles(cv::Mat& canvas, const PixelRect& panel, const Scene& scene, const Projection& projection,
+                    const std::vector<ObstacleLayer>& layers, const RenderStyle& style, LabelPlacer& placer,
+                    double label_scale);
+
+/// Draws `text` with a halo where `placer` finds room near `anchor` (panel pixels; `origin` is
+/// the panel's corner on the sheet), `gap` pixels away; nothing when there is no room.
+void place_label(cv::Mat& view, const Eigen::Vector2d& origin, LabelPlacer& placer, const std::string& text,
+                 const Eigen::Vector2d& anchor, double gap, Rgb colour, double scale, const RenderStyle& style);
+
 /// Ticks with coordinates along the bottom and left edges (orthographic views) or a world
 /// triad (oblique), a scale bar at the bottom right, the caption at the top left.
 void draw_panel_frame(cv::Mat& canvas, const PixelRect& panel, const Projection& projection, const std::string& caption,
@@ -73,5 +84,8 @@ void draw_panel_frame(cv::Mat& canvas, const PixelRect& panel, const Projection&
 
 /// A box holding the robot at every configuration of `qs`, the goal and the obstacles.
 Bounds3 scene_bounds(const Scene& scene, const std::vector<Eigen::VectorXd>& qs);
+
+/// A box holding the obstacles and the mesh obstacles' vertices.
+Bounds3 obstacle_bounds(const Scene& scene);
 
 }  // namespace rrsim::render_detail

@@ -26,7 +26,8 @@ def main():
     out = os.path.join(tmp, "models", "desk_model.yaml")
     failures = []
 
-    done = run(["model", args.mesh, "--scale", "0.001", "--out", out, "--json"], args.rrsim)
+    pictures = os.path.join(tmp, "pictures")
+    done = run(["model", args.mesh, "--scale", "0.001", "--out", out, "--json", "--render", pictures], args.rrsim)
     if done.returncode != 0:
         print(done.stdout, done.stderr)
         return 1
@@ -44,6 +45,18 @@ def main():
     glue = objects.get("glue_stick", {}).get("primitives", [])
     if len(glue) != 1 or glue[0]["type"] != "pillar" or abs(glue[0]["radius"] - 0.0125) > 1e-4:
         failures.append("glue stick: %s" % glue)
+
+    # --render draws the model sheet (its pixels are asserted by tests/export/render_model_test.cpp).
+    sheet = os.path.join(pictures, "model.png")
+    if not os.path.isfile(sheet):
+        failures.append("--render wrote no %s" % sheet)
+    else:
+        with open(sheet, "rb") as f:
+            if f.read(8) != b"\x89PNG\r\n\x1a\n":
+                failures.append("%s is not a PNG file" % sheet)
+    bad_view = run(["model", args.mesh, "--scale", "0.001", "--render", pictures, "--view", "back"], args.rrsim)
+    if bad_view.returncode != 2 or "--view" not in bad_view.stderr:
+        failures.append("--view back: exit %d, %s" % (bad_view.returncode, bad_view.stderr.strip()))
 
     # The written list replaces the mesh obstacle of the desk scene.
     with open(args.scene) as f:

@@ -8,6 +8,7 @@ rrsim_add_test(export_render_tests
   SOURCES
     render_labels_test.cpp
     render_scene_test.cpp
+    render_model_test.cpp
     render_path_test.cpp
   LIBS rrsim::export rrsim::import ${OpenCV_LIBS})
 
