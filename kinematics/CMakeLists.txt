@@ -20,4 +20,5 @@ rrsim_add_layer(kinematics
     src/path_validity.cpp
     src/path_timing.cpp
     src/path_planner.cpp
+    src/middle_configurations.cpp
   PUBLIC_DEPENDS rrsim::geometry)

@@ -23,6 +23,10 @@ rrsim_add_test(path_tests
   SOURCES
     path_test.cpp
   LIBS rrsim::import rrsim::export)
+rrsim_add_test(middle_configurations_tests
+  SOURCES
+    middle_configurations_test.cpp
+  LIBS rrsim::import)
 rrsim_add_test(generated_rrcheck_tests
   SOURCES
     generated_rrcheck_test.cpp

@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Path generation by middle configurations (the paper's section IV, method 1): inverse
+/// kinematics at intermediate goals, and linear joint-space motion between them.
+///
+/// The tool tip's route follows the goal solution's threading: from the start's tool position
+/// straight to a point `approach` in front of the first opening on the goal's threading link
+/// line, along that line into the opening, then along the goal's own body polyline
+/// (J1 .. tool tip) through every further opening to the goal (follow the leader: the body
+/// behind the tip is to come where the tip has been). At route arc s the middle configuration
+/// solves, warm-started from the previous one (within `goal_reach` of the goal from the goal
+/// solution instead, so that the last segments are short moves out of it; damped Newton,
+/// newton_solver.hpp):
+///   - the tool position at the route point R(s);
+///   - for each wall whose crossing (route arc r_w) the tip has passed, the passage rows
+///     (constraint_equations.hpp, the wall's own thin / thick model) for the link that lies at
+///     r_w when the body follows the route: link L_i covers route arcs
+///     [s - B + c_i, s - B + c_i + l_i], B the body length J1 .. tip, c_i the arc of J_i;
+///     for the first wall also for the tool link L_n while the tip runs the approach line;
+///   - one-sided contact rows, added where a solution touched an obstacle or itself and kept
+///     for the rest of the route (zero while clear, so they cost no freedom).
+/// Between consecutive middle configurations the robot moves linearly in joint space; a
+/// segment that check_motion() (path_validity.hpp) does not prove valid gets a middle
+/// configuration at the mid route arc, solved from the joint-space midpoint, and both halves
+/// are checked again, to a bounded depth. The last waypoint is the goal solution itself.
+
+#include "rrsim/kinematics/deadline.hpp"
+#include "rrsim/kinematics/path_validity.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rrsim {
+
+/// Options of plan_middle_configurations().
+struct MiddleConfigurationOptions {
+  double spacing = 0.03;         ///< metres of tool route between middle configurations from the approach point on
+  double free_spacing = 0.15;    ///< metres of tool route between them on the way from the start to the approach point
+  double approach = 0.12;        ///< metres in front of the first opening where the tool lines up with it
+  double contact_gap = 0.004;    ///< metres of clearance the contact rows keep
+  int contact_rounds = 6;        ///< solves per middle configuration, each adding the contacts the last one touched
+  int max_depth = 6;             ///< subdivisions of a segment that fails the motion check
+  int max_iterations = 80;       ///< Newton iterations per solve
+  int nearest_passes = 1;        ///< steps along the solution set towards the warm start after each solve
+  double ik_tolerance = 0.01;    ///< metres (and radians): the largest residual a middle configuration may keep
+  bool thin_passages = false;    ///< hold every wall's link by the thin model (its line through the opening's centre)
+  MotionOptions motion;          ///< the motion check between waypoints
+  Deadline deadline;             ///< checked before every solve and every segment check
+};
+
+/// What plan_middle_configurations() found.
+struct MiddleConfigurationPath {
+  bool found = false;
+  bool expired = false;                    ///< the deadline stopped it
+  std::vector<Eigen::VectorXd> waypoints;  ///< radians: scene.start first, goal_q last (when found)
+  std::string failure;                     ///< one line when not found: where it got stuck
+  int solves = 0;                          ///< Newton solves run
+  int segment_checks = 0;                  ///< check_motion() calls
+};
+
+/// A path from scene.start to `goal_q` (a valid goal configuration) through middle configurations.
+/// Throws std::invalid_argument when the scene has no start or goal_q does not fit the robot.
+MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eigen::VectorXd& goal_q,
+                                                   const MiddleConfigurationOptions& options = {});
+
+}  // namespace rrsim
