@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -48,11 +49,32 @@ struct Polyline {
 struct WallCrossing {
   std::size_t obstacle = 0;
   double arc = 0.0;
+  double half_thickness = 0.0;  ///< of a thick wall (its window spans +- this); 0 for a thin one
+  Vec3 slide = Vec3::Zero();    ///< a gap's slot direction, along which the crossing may slide; 0 for a hole
+  /// Weights the residual of a window point: the wall's normal in full (how far the body has slid
+  /// through), the rest of the plane by sqrt(centering) (towards the goal's crossing), a gap's
+  /// slot direction not at all.
+  Eigen::Matrix3d weighting = Eigen::Matrix3d::Identity();
 };
 
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3.0 - 2.0 * x);
+}
+
+/// The opening of `wall` nearest to the point p (in the wall's plane), or null when it has none.
+const Opening* nearest_opening(const Wall& wall, const Vec3& p) {
+  const Vec3 c = wall_coordinates(wall, p);
+  const Opening* best = nullptr;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const Opening& o : wall.openings) {
+    const double distance = o.type == OpeningType::gap ? std::abs(c.x() - o.at.x()) : (c.head<2>() - o.at).norm();
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = &o;
+    }
+  }
+  return best;
 }
 
 bool inside_extent(const Wall& wall, const Vec3& p) {
@@ -140,7 +162,14 @@ class Planner {
         const double f = sa / (sa - sb);
         const Vec3 x = reference.points[k] + f * (reference.points[k + 1] - reference.points[k]);
         if (!inside_extent(*wall, x)) continue;
-        crossings_.push_back({o, reference.arc[k] + f * (reference.arc[k + 1] - reference.arc[k])});
+        WallCrossing crossing{o, reference.arc[k] + f * (reference.arc[k + 1] - reference.arc[k])};
+        const Opening* opening = nearest_opening(*wall, x);
+        if (opening && is_thick(*wall, *opening, chain.radius)) crossing.half_thickness = wall->thickness / 2;
+        if (opening && opening->type == OpeningType::gap) crossing.slide = wall->v;
+        const Eigen::Matrix3d along = wall->normal * wall->normal.transpose();
+        crossing.weighting = along + std::sqrt(options_.centering) *
+                                         (Eigen::Matrix3d::Identity() - along - crossing.slide * crossing.slide.transpose());
+        crossings_.push_back(crossing);
         break;
       }
     }
@@ -156,6 +185,7 @@ class Planner {
     const double lock = first_arc - options_.lock_distance;
     first_arc_ = first_arc;
     trail_arc_ = crossings_.empty() ? tip_arc : crossings_.back().arc + options_.trail_distance;
+    tip_arc_ = tip_arc;
 
     std::vector<BodyPoint> body;
     double arc = 0.0;
@@ -182,13 +212,13 @@ class Planner {
       Eigen::VectorXd next = q;
       track(reference, body, lock, start, d + try_h, next, options_.start_pull, options_.previous_pull);
       // A step counts only when the followed body is where it should be (else the arm is stuck).
-      const double lag = following_error(reference, body, d + try_h, next);
+      const double lag = opening_lag(reference, d + try_h, next);
       MotionCheck check;
       if (lag > options_.max_lag) {
         check.valid = false;
         std::ostringstream why;
         why.precision(3);
-        why << "the body lags " << lag << " m behind its own track";
+        why << "the body lags " << lag << " m behind its own track in an opening";
         check.problem = why.str();
       } else {
         check = check_motion(scene_, ws_, q, next, search_motion_);
@@ -327,7 +357,7 @@ class Planner {
       // The part beyond the last wall (the wrist and tool) trails: followed only weakly, so that it
       // can straighten to come back through the last opening.
       const double trailing = b.arc > trail_arc_ ? options_.trail_weight : 1.0;
-      const double followed = trailing * smoothstep((target_arc - lock) / kBlend);
+      const double followed = options_.follow_weight * trailing * smoothstep((target_arc - lock) / kBlend);
       const double parked = park.valid ? options_.park_weight * park_ramp * (1.0 - followed) : 0.0;
       const double w = followed + parked;
       if (w <= 0.0) continue;
@@ -345,6 +375,19 @@ class Planner {
       H.noalias() += w * jacobian_.transpose() * jacobian_;
       g.noalias() += w * jacobian_.transpose() * r;
     }
+    for (const WallCrossing& c : crossings_) {
+      for (const double delta : window(c)) {
+        Vec3 r;
+        if (!opening_residual(reference, c, d, delta, r)) continue;
+        const double w = options_.opening_weight;
+        f += w * r.squaredNorm();
+        if (!derivatives) continue;
+        point_jacobian(window_link_, window_point_);
+        jacobian_ = c.weighting * jacobian_;
+        H.noalias() += w * jacobian_.transpose() * jacobian_;
+        g.noalias() += w * jacobian_.transpose() * r;
+      }
+    }
     if (contacts_.rows() > 0) {
       evaluate_residual(contacts_, ws_, contact_residual_);
       const double wc = options_.contact_weight;
@@ -358,18 +401,55 @@ class Planner {
     return f;
   }
 
-  /// Largest distance at q of a fully followed body point from its place on the track, over the
-  /// points whose place is at or beyond the first wall (the proximal part may bulge).
-  double following_error(const Polyline& reference, const std::vector<BodyPoint>& body, double d,
-                         const Eigen::VectorXd& q) {
+  /// Arc offsets of a crossing's window: its mid-plane, and both faces of a thick wall.
+  /// Arc offsets of a crossing's window: its mid-plane, and both faces of a thick wall.
+  struct Window {
+    std::array<double, 3> offsets;
+    std::size_t count;
+    const double* begin() const { return offsets.data(); }
+    const double* end() const { return offsets.data() + count; }
+  };
+  static Window window(const WallCrossing& c) {
+    return {{0.0, -c.half_thickness, c.half_thickness}, c.half_thickness > 0.0 ? std::size_t{3} : std::size_t{1}};
+  }
+
+  /// At retraction d (FK of q in ws_), the residual of the body point that should be in the opening
+  /// of crossing c at arc offset delta: the body point at arc c.arc + d + delta against the goal
+  /// body's point at c.arc + delta, weighted by c.weighting. False when that body
+  /// point is beyond the tool tip (that part of the arm is back through). Sets window_link_ and
+  /// window_point_.
+  bool opening_residual(const Polyline& reference, const WallCrossing& c, double d, double delta, Vec3& r) {
+    const double sigma = c.arc + d + delta;
+    if (sigma > tip_arc_ || sigma < 0.0) return false;
+    const int n = scene_.robot.dof();
+    int link = 1;
+    while (link < n && joint_arc_[static_cast<std::size_t>(link)] <= sigma) ++link;
+    const std::size_t li = static_cast<std::size_t>(link);
+    window_link_ = link;
+    window_point_ = ws_.points[li] + (sigma - joint_arc_[li - 1]) * ws_.rotations[li].col(2);
+    r = c.weighting * (window_point_ - reference.at(c.arc + delta));
+    return true;
+  }
+
+  /// Into jacobian_: d p / d q of the point p on link `link` (columns beyond it zero).
+  void point_jacobian(int link, const Vec3& p) {
+    jacobian_.setZero();
+    for (int j = 0; j < link; ++j) {
+      jacobian_.col(j) = ws_.joint_axes[static_cast<std::size_t>(j)].cross(p - ws_.points[static_cast<std::size_t>(j) + 1]);
+    }
+  }
+
+  /// Largest distance at q of a body point that should be in an opening from the wall's plane
+  /// where it should cross it: how far the body lags behind its sliding.
+  double opening_lag(const Polyline& reference, double d, const Eigen::VectorXd& q) {
     forward_kinematics(scene_.robot, ws_, q);
     double worst = 0.0;
-    for (const BodyPoint& b : body) {
-      const double target_arc = b.arc - d;
-      if (b.arc > trail_arc_ || target_arc < first_arc_) continue;
-      const std::size_t li = static_cast<std::size_t>(b.link);
-      const Vec3 p = ws_.points[li] + b.offset * ws_.rotations[li].col(2);
-      worst = std::max(worst, (p - reference.at(target_arc)).norm());
+    for (const WallCrossing& c : crossings_) {
+      for (const double delta : window(c)) {
+        Vec3 r;
+        const Vec3& normal = std::get<Wall>(scene_.obstacles[c.obstacle].shape).normal;
+        if (opening_residual(reference, c, d, delta, r)) worst = std::max(worst, std::abs(normal.dot(r)));
+      }
     }
     return worst;
   }
@@ -457,6 +537,9 @@ class Planner {
   Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian_;
   double first_arc_ = 0.0;         ///< arc length of the first wall along the goal's body
   double trail_arc_ = 0.0;         ///< arc length from which the body trails
+  double tip_arc_ = 0.0;           ///< arc length of the tool tip from J1
+  int window_link_ = 1;            ///< of the last opening_residual()
+  Vec3 window_point_ = Vec3::Zero();
   std::vector<double> joint_arc_;  ///< arc length from J1 of joint J(j+1), j = 0..n-1
   Eigen::VectorXd pull_;           ///< per-joint weight of the pull towards the start
   std::string stuck_, last_problem_, phase_;

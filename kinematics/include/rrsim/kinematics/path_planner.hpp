@@ -5,13 +5,17 @@
 /// which the robot moves linearly in joint space.
 ///
 /// - Pull-back (the paper's method): from the goal solution the arm retreats along its own
-///   body (follow the leader). At retraction d every body point at arc length sigma from J1
-///   is driven towards the point at arc sigma - d of the goal's joint polyline (J1 .. Jn, tip),
-///   weighted by w(sigma - d), a smooth step that is 1 on the part of the polyline from shortly
+///   body (follow the leader) out of the openings. At retraction d the body point at arc
+///   c + d + delta from J1 is driven to the goal body's point at arc c + delta, for each wall the
+///   goal body crosses at arc c and delta in its window (0, and +-half the thickness of a thick
+///   wall): fully along the wall's normal (how far the body has slid through), by `centering`
+///   in the wall's plane, not at all along a gap's slot (the link may slide along it). The rest
+///   of the body follows its own track weakly: at arc sigma towards the goal polyline's point
+///   at sigma - d, weighted by follow_weight w(sigma - d), a smooth step that is 1 from shortly
 ///   before the first wall on and fades out before it; the joints whose points are thus free
 ///   are pulled weakly towards the start configuration. Each step is damped Gauss-Newton
 ///   warm-started from the last waypoint:
-///     min_q  sum_k w_k |p_k(q) - P(sigma_k - d)|^2 + mu^2 |q - q_start|^2.
+///     min_q  sum_k w_k |W_k (p_k(q) - P(sigma_k - d))|^2 + mu^2 |q - q_start|^2,
 ///   plus one-sided contact rows (constraint_equations.hpp) that keep every link `contact_gap`
 ///   clear of every obstacle and of the other links, heavily weighted.
 ///   A step whose segment fails check_motion() is halved. When the tool tip is back on the
@@ -52,7 +56,10 @@ struct PathOptions {
   double park_ramp = 0.2;       ///< metres of retraction over which that weight grows from 0
   double trail_weight = 1.0;    ///< weight of the body beyond the last wall (plus trail_distance)
   double trail_distance = 0.1;  ///< metres
-  double max_lag = 0.05;        ///< metres a followed body point may be off its track before a step fails
+  double max_lag = 0.02;        ///< metres a body point in an opening may be off its track before a step fails
+  double opening_weight = 1.0;  ///< weight of the body points in the openings (the window of each wall crossed)
+  double centering = 0.1;       ///< relative weight of a window point's in-plane offset from the goal's crossing
+  double follow_weight = 0.05;  ///< weight of the rest of the body following its track
   double previous_pull = 0.03;  ///< metres per radian: every joint's pull towards the last waypoint
   double contact_gap = 0.004;   ///< metres of clearance the one-sided contact rows keep while pulling back
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
