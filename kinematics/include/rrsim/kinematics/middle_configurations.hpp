@@ -7,22 +7,26 @@
 /// straight to a point `approach` in front of the first opening on the goal's threading link
 /// line, along that line into the opening, then along the goal's own body polyline
 /// (J1 .. tool tip) through every further opening to the goal (follow the leader: the body
-/// behind the tip is to come where the tip has been). At route arc s the middle configuration
-/// solves, warm-started from the previous one (within `goal_reach` of the goal from the goal
-/// solution instead, so that the last segments are short moves out of it; damped Newton,
-/// newton_solver.hpp):
+/// behind the tip is to come where the tip has been). The middle configuration at route arc s
+/// solves (damped Newton, newton_solver.hpp):
 ///   - the tool position at the route point R(s);
 ///   - for each wall whose crossing (route arc r_w) the tip has passed, the passage rows
-///     (constraint_equations.hpp, the wall's own thin / thick model) for the link that lies at
-///     r_w when the body follows the route: link L_i covers route arcs
-///     [s - B + c_i, s - B + c_i + l_i], B the body length J1 .. tip, c_i the arc of J_i;
-///     for the first wall also for the tool link L_n while the tip runs the approach line;
-///   - one-sided contact rows, added where a solution touched an obstacle or itself and kept
-///     for the rest of the route (zero while clear, so they cost no freedom).
-/// Between consecutive middle configurations the robot moves linearly in joint space; a
-/// segment that check_motion() (path_validity.hpp) does not prove valid gets a middle
-/// configuration at the mid route arc, solved from the joint-space midpoint, and both halves
-/// are checked again, to a bounded depth. The last waypoint is the goal solution itself.
+///     (constraint_equations.hpp, the wall's own thin / thick model, or the thin one where that
+///     fails) for the link that lies at r_w when the body follows the route: link L_i covers
+///     route arcs [s - B + c_i, s - B + c_i + l_i], B the body length J1 .. tip, c_i the arc of
+///     J_i; for the first wall also for the tool link L_n while the tip runs the approach line;
+///   - one-sided contact rows, added where a solution (or a failed segment) touched an obstacle
+///     or itself and kept for the rest of the route (zero while clear, so they cost no freedom).
+/// Each solve is moved along its solution set towards its warm start (null-space steps), and a
+/// middle configuration keeps half the contact gap of clearance.
+/// The middle configurations are solved forward from the start, each warm-started from the one
+/// before; where that gets stuck, backward from the goal solution (the arm pulled back along the
+/// route), and the two are joined at the first route arc, seen from the goal, where the segment
+/// between the forward and the backward configuration is valid.
+/// Between consecutive middle configurations the robot moves linearly in joint space; a segment
+/// that check_motion() (path_validity.hpp) does not prove valid gets a middle configuration at
+/// the mid route arc, solved from the joint-space midpoint, and both halves are checked again,
+/// to a bounded depth. The first waypoint is the start, the last the goal solution itself.
 
 #include "rrsim/kinematics/deadline.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
