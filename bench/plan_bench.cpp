@@ -2,7 +2,8 @@
 // OMPL's RRTConnect and PRM (ompl_peer.hpp) on paper12, paper14 and six. Prints the rrsim
 // table, the OMPL table, the speed-ups and the issue's targets with PASS / MISS.
 //
-//   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--quick]
+//   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--generated N] [--generated-seconds S]
+//                    [--no-samples] [--quick]
 //
 // rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
 // (5; 3 with --quick; no further runs once 5 s are spent), wall clock (std::chrono::steady_clock) around the whole call (IK of
@@ -17,6 +18,13 @@
 // successes only. An adapter check follows: RRTConnect from the start to two early waypoints
 // of rrsim's pull-back path (one straight valid segment away, and a tenth of the way along), so
 // that zeros in the OMPL table are OMPL's and not the adapter's.
+// Generated scenes: plan_path(scene) (pull-back, default options) once on each of the feasible
+// scenes generate_feasible_scene(seed) gives for seeds 1..N (200; 50 with --quick), each with a
+// time budget (--generated-seconds, 20 s); a success is status found, which plan_path gives
+// only to a path that passes its own final motion check (every segment at 1 mm, the goal
+// configuration valid); a path that fails it is a failure. Success rate, median and 99th
+// percentile of the time over all runs (failures at the time they took), and the failures
+// grouped by their reason (numbers masked as #).
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +35,7 @@
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
+#include "rrsim/kinematics/scene_generator.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -34,7 +43,9 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
+#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,6 +58,7 @@ using Clock = std::chrono::steady_clock;
 // The issue's targets.
 constexpr double kPaper14PullBackMs = 20.0;
 constexpr double kSpeedupOverOmpl = 100.0;
+constexpr double kGeneratedSuccessPercent = 99.0;
 constexpr int kTimeoutsInARow = 3;
 constexpr double kRepeatBudgetMs = 5000.0;  // per scene and planner: fewer repeats when planning is slow
 
@@ -54,6 +66,9 @@ struct Options {
   double ompl_seconds = 10.0;
   int seeds = 10;
   int repeats = 5;
+  int generated = 200;
+  double generated_seconds = 20.0;
+  bool samples = true;
   bool quick = false;
 };
 
@@ -64,8 +79,16 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
                       ->check(CLI::PositiveNumber);
   auto* seeds = app.add_option("--seeds", o.seeds, "OMPL runs per planner (default 10)")->check(CLI::PositiveNumber);
   auto* repeats = app.add_option("--repeats", o.repeats, "rrsim runs per planner (default 5)")->check(CLI::PositiveNumber);
-  app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats");
+  auto* generated = app.add_option("--generated", o.generated, "generated scenes planned, seeds 1..N (default 200; 0: none)")
+                       ->check(CLI::NonNegativeNumber);
+  app.add_option("--generated-seconds", o.generated_seconds, "time budget of one generated scene (default 20)")
+      ->check(CLI::PositiveNumber);
+  bool no_samples = false;
+  app.add_flag("--no-samples", no_samples, "skip the sample scenes and OMPL (only the generated scenes)");
+  app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats, 50 generated scenes");
   app.parse(argc, argv);
+  o.samples = !no_samples;
+  if (o.quick && generated->count() == 0) o.generated = 50;
   if (o.quick) {
     if (seconds->count() == 0) o.ompl_seconds = 2.0;
     if (seeds->count() == 0) o.seeds = 3;
@@ -227,6 +250,69 @@ void print_ompl_row(const std::string& scene, const char* planner, const OmplRow
               r.false_success, r.timeouts, r.resolution, notes.c_str());
 }
 
+/// The generated-scene section: success rate, times, failures grouped by reason.
+struct GeneratedNumbers {
+  int runs = 0;
+  int success = 0;
+  double median_ms = 0.0;
+  double p99_ms = 0.0;
+};
+
+/// A failure's reason with its numbers masked, so that alike failures group together.
+std::string reason_key(const std::string& failure) {
+  std::string key = failure.substr(0, failure.find(" (from the first of"));
+  static const std::regex number(R"([-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
+  return std::regex_replace(key, number, "#");
+}
+
+GeneratedNumbers run_generated(const Options& opt) {
+  GeneratedNumbers numbers;
+  std::vector<double> ms;
+  std::map<std::string, std::vector<int>> failures;
+  const auto section_started = Clock::now();
+  for (int seed = 1; seed <= opt.generated; ++seed) {
+    std::string failure;
+    double took_ms = 0.0;
+    try {
+      const rrsim::GeneratedScene generated = rrsim::generate_feasible_scene(static_cast<std::uint64_t>(seed));
+      rrsim::PathOptions options;
+      options.deadline = rrsim::Deadline::after(opt.generated_seconds);
+      const auto started = Clock::now();
+      const rrsim::PathResult result = rrsim::plan_path(generated.scene, options);
+      took_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+      if (result.status == rrsim::PathStatus::found) {
+        ++numbers.success;
+      } else {
+        failure = result.status == rrsim::PathStatus::expired ? "time budget exhausted: " + result.failure : result.failure;
+      }
+    } catch (const std::exception& e) {
+      failure = std::string("threw: ") + e.what();
+    }
+    ++numbers.runs;
+    ms.push_back(took_ms);
+    if (!failure.empty()) failures[reason_key(failure)].push_back(seed);
+    if (seed % 10 == 0) {
+      std::printf("  ... %d scenes, %d planned, %.0f s\n", seed, numbers.success,
+                  std::chrono::duration<double>(Clock::now() - section_started).count());
+      std::fflush(stdout);
+    }
+  }
+  numbers.median_ms = median(ms);
+  numbers.p99_ms = rrsim::bench::percentile(ms, 0.99);
+  std::printf("  planned %d of %d (%.1f%%), time per scene (IK included, failures too): median %.1f ms, 99th percentile %.1f ms\n",
+              numbers.success, numbers.runs, numbers.runs ? 100.0 * numbers.success / numbers.runs : 0.0, numbers.median_ms,
+              numbers.p99_ms);
+  std::vector<std::pair<std::string, std::vector<int>>> grouped(failures.begin(), failures.end());
+  std::sort(grouped.begin(), grouped.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+  for (const auto& [reason, seeds] : grouped) {
+    std::string list;
+    for (std::size_t k = 0; k < seeds.size() && k < 12; ++k) list += (k ? "," : "") + std::to_string(seeds[k]);
+    if (seeds.size() > 12) list += ",...";
+    std::printf("  %3zu x %s [seeds %s]\n", seeds.size(), reason.c_str(), list.c_str());
+  }
+  return numbers;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -241,111 +327,121 @@ int main(int argc, char** argv) {
               "%.3g s per run\nload average at start: %s\n",
               opt.quick ? " --quick" : "", opt.repeats, opt.seeds, opt.ompl_seconds, load_average().c_str());
 
-  std::vector<SceneNumbers> scenes;
-  std::printf("\n== 1. rrsim plan_path (time: wall clock of the whole call, IK included, median; proven = every "
-              "segment\n      passes check_motion at 1 mm; length: joint space rad, tool tip m; clearance mm) ==\n");
-  std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s  %s\n", "scene", "method", "proven", "median ms", "runs", "wpts",
-              "joint rad", "tool m", "clear mm", "notes");
-  std::vector<rrsim::Scene> loaded;
-  for (const std::string name : {"paper12", "paper14", "six"}) {
-    loaded.push_back(load_sample(name));
-    const rrsim::Scene& scene = loaded.back();
-    SceneNumbers numbers;
-    numbers.name = name;
-    numbers.pull_back = run_rrsim(scene, rrsim::PathMethod::pull_back, opt.repeats);
-    print_rrsim_row(name, "pull-back", numbers.pull_back);
-    numbers.waypoints = run_rrsim(scene, rrsim::PathMethod::waypoints, opt.repeats);
-    print_rrsim_row(name, "waypoints", numbers.waypoints);
-    std::fflush(stdout);
-    scenes.push_back(std::move(numbers));
-  }
-
-  std::printf("\n== 2. OMPL 1.5 from the start to rrsim's IK goal (success = exact path that check_motion accepts,\n"
-              "      successes/runs; median s over successes; false = paths check_motion rejects; resolution =\n"
-              "      motion-check fraction of the space's diagonal) ==\n");
-  std::printf("%-8s %-10s %8s %8s %6s %6s %10s  %s\n", "scene", "planner", "success", "median s", "false", "t-out",
-              "resolution", "notes");
-  for (std::size_t s = 0; s < scenes.size(); ++s) {
-    const rrsim::Scene& scene = loaded[s];
-    SceneNumbers& numbers = scenes[s];
-    std::optional<Eigen::VectorXd> goal;
-    std::string why;
-    try {
-      const rrsim::IkResult ik = rrsim::solve_ik(scene);
-      if (!ik.solutions.empty()) goal = ik.solutions.front().q;
-      else why = "rrsim's IK found no goal: " + ik.failure;
-    } catch (const std::exception& e) {
-      why = std::string("solve_ik threw: ") + e.what();
+  if (opt.samples) {
+    std::vector<SceneNumbers> scenes;
+    std::printf("\n== 1. rrsim plan_path (time: wall clock of the whole call, IK included, median; proven = every "
+                "segment\n      passes check_motion at 1 mm; length: joint space rad, tool tip m; clearance mm) ==\n");
+    std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s  %s\n", "scene", "method", "proven", "median ms", "runs", "wpts",
+                "joint rad", "tool m", "clear mm", "notes");
+    std::vector<rrsim::Scene> loaded;
+    for (const std::string name : {"paper12", "paper14", "six"}) {
+      loaded.push_back(load_sample(name));
+      const rrsim::Scene& scene = loaded.back();
+      SceneNumbers numbers;
+      numbers.name = name;
+      numbers.pull_back = run_rrsim(scene, rrsim::PathMethod::pull_back, opt.repeats);
+      print_rrsim_row(name, "pull-back", numbers.pull_back);
+      numbers.waypoints = run_rrsim(scene, rrsim::PathMethod::waypoints, opt.repeats);
+      print_rrsim_row(name, "waypoints", numbers.waypoints);
+      std::fflush(stdout);
+      scenes.push_back(std::move(numbers));
     }
-    if (!scene.start) why = "scene has no start";
-    if (!goal || !scene.start) {
-      std::printf("%-8s %-10s skipped: %s\n", numbers.name.c_str(), "OMPL", why.c_str());
-      continue;
-    }
-    numbers.have_goal = true;
-    numbers.rrt_connect = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::rrt_connect, opt);
-    print_ompl_row(numbers.name, "RRTConnect", numbers.rrt_connect, opt.seeds);
-    std::fflush(stdout);
-    numbers.prm = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::prm, opt);
-    print_ompl_row(numbers.name, "PRM", numbers.prm, opt.seeds);
-    std::fflush(stdout);
-  }
 
-  // The adapter on easy problems, so that the zeros above are OMPL's and not the adapter's: from
-  // the start to the pull-back path's second waypoint (one straight valid segment away) and to
-  // its waypoint a tenth of the way along.
-  std::printf("\nadapter check: RRTConnect, seed 1, %.3g s, from the start to waypoints of rrsim's pull-back path\n",
-              opt.ompl_seconds);
-  for (std::size_t s = 0; s < scenes.size(); ++s) {
-    const std::vector<Eigen::VectorXd>& path = scenes[s].pull_back.result.waypoints;
-    if (!scenes[s].pull_back.success() || path.size() < 2) continue;
-    for (const std::size_t index : {std::size_t{1}, std::max<std::size_t>(2, path.size() / 10)}) {
-      rrsim::bench::OmplOptions options;
-      options.seconds = opt.ompl_seconds;
-      const rrsim::bench::OmplRun run = rrsim::bench::plan_with_ompl(loaded[s], path.front(), path[index], options);
-      std::printf("  %-8s to waypoint %zu of %zu: %s in %.3f s, %zu states%s%s\n", scenes[s].name.c_str(), index,
-                  path.size(), run.success() ? "solved and verified" : (run.solved ? "FALSE success" : "not solved"),
-                  run.seconds, run.path.size(), run.problem.empty() ? "" : ": ", run.problem.c_str());
+    std::printf("\n== 2. OMPL 1.5 from the start to rrsim's IK goal (success = exact path that check_motion accepts,\n"
+                "      successes/runs; median s over successes; false = paths check_motion rejects; resolution =\n"
+                "      motion-check fraction of the space's diagonal) ==\n");
+    std::printf("%-8s %-10s %8s %8s %6s %6s %10s  %s\n", "scene", "planner", "success", "median s", "false", "t-out",
+                "resolution", "notes");
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      const rrsim::Scene& scene = loaded[s];
+      SceneNumbers& numbers = scenes[s];
+      std::optional<Eigen::VectorXd> goal;
+      std::string why;
+      try {
+        const rrsim::IkResult ik = rrsim::solve_ik(scene);
+        if (!ik.solutions.empty()) goal = ik.solutions.front().q;
+        else why = "rrsim's IK found no goal: " + ik.failure;
+      } catch (const std::exception& e) {
+        why = std::string("solve_ik threw: ") + e.what();
+      }
+      if (!scene.start) why = "scene has no start";
+      if (!goal || !scene.start) {
+        std::printf("%-8s %-10s skipped: %s\n", numbers.name.c_str(), "OMPL", why.c_str());
+        continue;
+      }
+      numbers.have_goal = true;
+      numbers.rrt_connect = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::rrt_connect, opt);
+      print_ompl_row(numbers.name, "RRTConnect", numbers.rrt_connect, opt.seeds);
+      std::fflush(stdout);
+      numbers.prm = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::prm, opt);
+      print_ompl_row(numbers.name, "PRM", numbers.prm, opt.seeds);
       std::fflush(stdout);
     }
-  }
 
-  std::printf("\n== 3. Speed-up: OMPL median time of successes / rrsim pull-back median time ==\n");
-  bool speed_pass = true;
-  std::vector<std::string> speed_lines;
-  for (const SceneNumbers& n : scenes) {
-    for (const auto& [planner, row] : {std::pair<const char*, const OmplRow*>{"RRTConnect", &n.rrt_connect},
-                                       std::pair<const char*, const OmplRow*>{"PRM", &n.prm}}) {
-      char line[320];
-      bool pass = false;
-      if (!n.have_goal) {
-        std::snprintf(line, sizeof line, "%-8s %-10s no OMPL run (no goal)", n.name.c_str(), planner);
-      } else if (row->success > 0) {
-        const double ompl_ms = median(row->success_s) * 1e3;
-        const double ratio = n.pull_back.median_ms / std::max(ompl_ms, 1e-12);
-        pass = n.pull_back.success() && 1.0 / ratio >= kSpeedupOverOmpl;
-        std::snprintf(line, sizeof line,
-                      "%-8s %-10s rrsim %.2f ms / OMPL %.1f ms = %.3g, i.e. %.3gx faster%s: %s (>= %.0fx)",
-                      n.name.c_str(), planner, n.pull_back.median_ms, ompl_ms, ratio, 1.0 / ratio,
-                      n.pull_back.success() ? "" : " (rrsim failed)", verdict(pass), kSpeedupOverOmpl);
-      } else {
-        pass = n.pull_back.success();
-        std::snprintf(line, sizeof line, "%-8s %-10s OMPL 0 successes in %d runs; rrsim pull-back %s: %s (success where OMPL fails)",
-                      n.name.c_str(), planner, row->runs, n.pull_back.success() ? "succeeds" : "fails", verdict(pass));
+    // The adapter on easy problems, so that the zeros above are OMPL's and not the adapter's: from
+    // the start to the pull-back path's second waypoint (one straight valid segment away) and to
+    // its waypoint a tenth of the way along.
+    std::printf("\nadapter check: RRTConnect, seed 1, %.3g s, from the start to waypoints of rrsim's pull-back path\n",
+                opt.ompl_seconds);
+    for (std::size_t s = 0; s < scenes.size(); ++s) {
+      const std::vector<Eigen::VectorXd>& path = scenes[s].pull_back.result.waypoints;
+      if (!scenes[s].pull_back.success() || path.size() < 2) continue;
+      for (const std::size_t index : {std::size_t{1}, std::max<std::size_t>(2, path.size() / 10)}) {
+        rrsim::bench::OmplOptions options;
+        options.seconds = opt.ompl_seconds;
+        const rrsim::bench::OmplRun run = rrsim::bench::plan_with_ompl(loaded[s], path.front(), path[index], options);
+        std::printf("  %-8s to waypoint %zu of %zu: %s in %.3f s, %zu states%s%s\n", scenes[s].name.c_str(), index,
+                    path.size(), run.success() ? "solved and verified" : (run.solved ? "FALSE success" : "not solved"),
+                    run.seconds, run.path.size(), run.problem.empty() ? "" : ": ", run.problem.c_str());
+        std::fflush(stdout);
       }
-      if (n.have_goal) speed_pass = speed_pass && pass;
-      std::printf("  %s\n", line);
     }
-  }
 
-  std::printf("\n== Targets of issue 4 ==\n");
-  const SceneNumbers& paper14 = scenes[1];
-  const bool p14 = paper14.pull_back.success() && paper14.pull_back.median_ms < kPaper14PullBackMs;
-  std::printf("  paper14 pull-back path, validity proven, < %.0f ms: %s %.2f ms: %s\n", kPaper14PullBackMs,
-              paper14.pull_back.success() ? "proven," : "NOT proven,", paper14.pull_back.median_ms, verdict(p14));
-  std::printf("  >= %.0fx faster than OMPL's median where OMPL succeeds, success where it does not: %s\n",
-              kSpeedupOverOmpl, verdict(speed_pass));
-  std::printf("  success on >= 99%% of generated feasible scenes with a start: not measured by this program\n");
+    std::printf("\n== 3. Speed-up: OMPL median time of successes / rrsim pull-back median time ==\n");
+    bool speed_pass = true;
+    std::vector<std::string> speed_lines;
+    for (const SceneNumbers& n : scenes) {
+      for (const auto& [planner, row] : {std::pair<const char*, const OmplRow*>{"RRTConnect", &n.rrt_connect},
+                                         std::pair<const char*, const OmplRow*>{"PRM", &n.prm}}) {
+        char line[320];
+        bool pass = false;
+        if (!n.have_goal) {
+          std::snprintf(line, sizeof line, "%-8s %-10s no OMPL run (no goal)", n.name.c_str(), planner);
+        } else if (row->success > 0) {
+          const double ompl_ms = median(row->success_s) * 1e3;
+          const double ratio = n.pull_back.median_ms / std::max(ompl_ms, 1e-12);
+          pass = n.pull_back.success() && 1.0 / ratio >= kSpeedupOverOmpl;
+          std::snprintf(line, sizeof line,
+                        "%-8s %-10s rrsim %.2f ms / OMPL %.1f ms = %.3g, i.e. %.3gx faster%s: %s (>= %.0fx)",
+                        n.name.c_str(), planner, n.pull_back.median_ms, ompl_ms, ratio, 1.0 / ratio,
+                        n.pull_back.success() ? "" : " (rrsim failed)", verdict(pass), kSpeedupOverOmpl);
+        } else {
+          pass = n.pull_back.success();
+          std::snprintf(line, sizeof line, "%-8s %-10s OMPL 0 successes in %d runs; rrsim pull-back %s: %s (success where OMPL fails)",
+                        n.name.c_str(), planner, row->runs, n.pull_back.success() ? "succeeds" : "fails", verdict(pass));
+        }
+        if (n.have_goal) speed_pass = speed_pass && pass;
+        std::printf("  %s\n", line);
+      }
+    }
+
+    std::printf("\n== Targets of issue 4 ==\n");
+    const SceneNumbers& paper14 = scenes[1];
+    const bool p14 = paper14.pull_back.success() && paper14.pull_back.median_ms < kPaper14PullBackMs;
+    std::printf("  paper14 pull-back path, validity proven, < %.0f ms: %s %.2f ms: %s\n", kPaper14PullBackMs,
+                paper14.pull_back.success() ? "proven," : "NOT proven,", paper14.pull_back.median_ms, verdict(p14));
+    std::printf("  >= %.0fx faster than OMPL's median where OMPL succeeds, success where it does not: %s\n",
+                kSpeedupOverOmpl, verdict(speed_pass));
+  }
+  if (opt.generated > 0) {
+    std::printf("\n== 4. Generated feasible scenes with a start, seeds 1..%d, pull-back, %.3g s budget each ==\n",
+                opt.generated, opt.generated_seconds);
+    std::fflush(stdout);
+    const GeneratedNumbers generated = run_generated(opt);
+    const double percent = generated.runs ? 100.0 * generated.success / generated.runs : 0.0;
+    std::printf("  target: success on >= %.0f%% of generated feasible scenes with a start: %.1f%% of %d: %s\n",
+                kGeneratedSuccessPercent, percent, generated.runs, verdict(percent >= kGeneratedSuccessPercent));
+  }
   std::printf("load average at end: %s\n", load_average().c_str());
   return 0;
 }
