@@ -5,6 +5,7 @@
 // PASS / MISS beside the measured numbers.
 //
 //   rrsim_bench_ik [--scenes N] [--targets N] [--seed S] [--quick] [--fig11 DIR]
+//                  [--profile paper14|pose [--count N]]
 //
 // Timing: wall clock (std::chrono::steady_clock) around each whole solve, on one core,
 // nothing pinned. A reference scene is solved `repeats` times per method (200; 20 with
@@ -20,6 +21,11 @@
 // method,iteration,residual: the residual per iteration of the paper's pure sweeps, of Newton
 // and of auto, all from the same analytic initial value; iteration 0 is that value) and
 // prints the iterations and times of each, then exits.
+//
+// --profile paper14 solves paper14 (auto) --count times; --profile pose solves --count pose-only
+// targets (drawn as in table 3); nothing else runs. For instruction counts, under callgrind:
+//   valgrind --tool=callgrind --toggle-collect='rrsim::solve_ik*' rrsim_bench_ik --profile pose
+// (only solve_ik's instructions are counted; divide by the count printed).
 
 #include "bench_stats.hpp"
 #ifdef RRSIM_HAVE_KDL
@@ -78,6 +84,8 @@ struct Options {
   int repeats = 200;
   bool quick = false;
   std::optional<std::filesystem::path> fig11;
+  std::string profile;  ///< "paper14" or "pose": only that loop, for callgrind
+  int count = 100;      ///< solves of the profile loop
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -89,6 +97,9 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   app.add_option("--seed", o.seed, "first seed (default 1)");
   app.add_flag("--quick", o.quick, "small counts for a smoke test");
   app.add_option("--fig11", fig11, "write fig11_paper12.csv and fig11_paper14.csv into this folder and stop");
+  app.add_option("--profile", o.profile, "only solve paper14 (auto) or pose-only targets --count times, for profiling")
+      ->check(CLI::IsMember({"paper14", "pose"}));
+  app.add_option("--count", o.count, "solves of --profile (default 100)")->check(CLI::PositiveNumber);
   app.parse(argc, argv);
   if (!fig11.empty()) o.fig11 = fig11;
   if (o.quick) {
@@ -503,18 +514,24 @@ struct PoseNumbers {
   bool have_kdl = false;
 };
 
-PoseNumbers pose_table(const Options& opt, Anomalies& anomalies) {
-  PoseNumbers numbers;
+/// The pose-only scene of table 3 (the paper14 chain without obstacles, from zeros).
+rrsim::Scene pose_scene() {
   rrsim::Scene scene = load_sample("paper14");
   scene.name = "paper14-pose";
   scene.obstacles.clear();
   scene.meshes.clear();
   scene.passages.clear();
-  const rrsim::Chain& chain = scene.robot;
-  const Eigen::VectorXd zeros = Eigen::VectorXd::Zero(chain.dof());
-  scene.start = zeros;
+  scene.start = Eigen::VectorXd::Zero(scene.robot.dof());
   scene.goal = rrsim::Goal{};
   scene.goal->rotation = Eigen::Matrix3d::Identity();
+  return scene;
+}
+
+PoseNumbers pose_table(const Options& opt, Anomalies& anomalies) {
+  PoseNumbers numbers;
+  rrsim::Scene scene = pose_scene();
+  const rrsim::Chain& chain = scene.robot;
+  const Eigen::VectorXd zeros = Eigen::VectorXd::Zero(chain.dof());
   std::printf("\n== 3. Pose-only targets on the paper14 chain (%d joints, no obstacles): %d targets = FK of uniform "
               "random configurations within the limits, tolerance %.0e m / %.0e rad, from zeros ==\n",
               chain.dof(), opt.targets, scene.solver.position_tolerance, scene.solver.orientation_tolerance);
@@ -653,6 +670,38 @@ int fig11(const Options& opt, const std::filesystem::path& dir) {
   return anomalies.lines.empty() ? 0 : 1;
 }
 
+// ---- Profile loop -------------------------------------------------------------------------
+
+/// --profile: `count` solves of one kind, with success, median time and mean iterations printed.
+int profile(const Options& opt) {
+  const bool pose = opt.profile == "pose";
+  rrsim::Scene scene = pose ? pose_scene() : load_sample("paper14");
+  rrsim::KinematicsWorkspace ws(scene.robot);
+  std::mt19937_64 rng(opt.seed ^ 0x9e3779b97f4a7c15ULL);
+  Anomalies anomalies;
+  Tally t;
+  for (int k = 0; k < opt.count; ++k) {
+    if (pose) {
+      for (;;) {
+        const Eigen::VectorXd q_target = rrsim::bench::random_configuration(rng, scene.robot);
+        rrsim::forward_kinematics(scene.robot, ws, q_target);
+        scene.goal->position = ws.tool.translation();
+        scene.goal->rotation = ws.tool.rotation();
+        if (rrsim::check_configuration(scene, ws, q_target).valid) break;
+      }
+    }
+    const IkRun run = run_ik(scene, rrsim::IkOptions{}, ws, anomalies, opt.profile, true);
+    t.add(run.ok, run.us, run.iterations);
+  }
+  double iterations = 0.0;
+  for (double i : t.iterations) iterations += i;
+  std::printf("profile %s: %d solves, success %.2f%%, median %.2f us, p99 %.2f us, mean iterations %.2f\n",
+              opt.profile.c_str(), t.runs, t.success_percent(), median(t.all_us), percentile(t.all_us, 0.99),
+              t.runs ? iterations / t.runs : 0.0);
+  for (const std::string& line : anomalies.lines) std::printf("ANOMALY %s\n", line.c_str());
+  return anomalies.lines.empty() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -665,6 +714,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (opt.fig11) return fig11(opt, *opt.fig11);
+    if (!opt.profile.empty()) return profile(opt);
     std::printf("rrsim inverse-kinematics benchmark: seed %llu, %d generated scenes, %d pose targets, %d repeats per "
                 "reference solve%s\n",
                 static_cast<unsigned long long>(opt.seed), opt.scenes, opt.targets, opt.repeats,

@@ -42,19 +42,24 @@ struct Piece {
   Vec3 p0, p1, p2, p3;  // Bezier control points
   Vec3 side;            // bulge direction
   double bulge = 0.0;
+  std::array<Vec3, kSamplesPerPiece + 1> bezier;  // the samples without the bulge
+  std::array<Vec3, kSamplesPerPiece + 1> step;    // bezier[k] - bezier[k - 1]
 
-  Vec3 sample(int k) const {
-    const auto& w = samples().w[k];
-    return w[0] * p0 + w[1] * p1 + w[2] * p2 + w[3] * p3 + bulge * w[4] * side;
-  }
-  double length() const {
-    double total = 0.0;
-    Vec3 last = p0;
-    for (int k = 1; k <= kSamplesPerPiece; ++k) {
-      const Vec3 p = sample(k);
-      total += (p - last).norm();
-      last = p;
+  /// Fills bezier and step from the control points (before length()).
+  void prepare() {
+    for (int k = 0; k <= kSamplesPerPiece; ++k) {
+      const auto& w = samples().w[k];
+      bezier[k] = w[0] * p0 + w[1] * p1 + w[2] * p2 + w[3] * p3;
+      if (k > 0) step[k] = bezier[k] - bezier[k - 1];
     }
+  }
+  Vec3 sample(int k) const { return bezier[k] + bulge * samples().w[k][4] * side; }
+  /// Length of the sampled polyline; with the bulge-free steps precomputed, one bulge costs a
+  /// multiply-add and a norm per sample (the search below calls this up to 25 times per piece).
+  double length() const {
+    const auto& w = samples().w;
+    double total = 0.0;
+    for (int k = 1; k <= kSamplesPerPiece; ++k) total += (step[k] + (bulge * (w[k][4] - w[k - 1][4])) * side).norm();
     return total;
   }
 };
@@ -75,6 +80,7 @@ Piece make_piece(const BackboneKey& a, const BackboneKey& b, double wanted_lengt
   const Vec3 lateral = (ta - tb) - (ta - tb).dot(along) * along;
   piece.side = lateral.norm() > 1e-6 ? Vec3(lateral.normalized()) : perpendicular(along);
   piece.side = Eigen::AngleAxisd(M_PI / 2 * bulge_turn, along) * piece.side;
+  piece.prepare();
   double lo = 0.0, f_lo = piece.length() - wanted_length;
   if (f_lo >= 0.0) return piece;
   // The length grows monotonically with the bulge: bracket, then regula falsi (Illinois).

@@ -1,5 +1,7 @@
 #include "rrsim/kinematics/newton_solver.hpp"
 
+#include "dense_cholesky.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,17 +21,16 @@ NewtonWorkspace::NewtonWorkspace(const Chain& chain, const ConstraintEquations& 
     : kinematics(chain),
       residual(equations.rows()),
       jacobian(equations.rows(), chain.dof()),
+      jacobian_transpose(chain.dof(), equations.rows()),
       normal_matrix(equations.rows(), equations.rows()),
       multipliers(equations.rows()),
       step(chain.dof()),
-      factor(equations.rows()),
       centring(static_cast<Eigen::Index>(equations.passages.size())),
       centring_jacobian(static_cast<Eigen::Index>(equations.passages.size()), chain.dof()),
       cross(equations.rows(), static_cast<Eigen::Index>(equations.passages.size())),
       projected(static_cast<Eigen::Index>(equations.passages.size()), chain.dof()),
       secondary_normal(static_cast<Eigen::Index>(equations.passages.size()),
-                       static_cast<Eigen::Index>(equations.passages.size())),
-      secondary_factor(static_cast<Eigen::Index>(equations.passages.size())) {}
+                       static_cast<Eigen::Index>(equations.passages.size())) {}
 
 void residual_norms(const ConstraintEquations& equations, const Eigen::Ref<const Eigen::VectorXd>& r,
                     double& position, double& orientation) {
@@ -87,29 +88,39 @@ SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equation
       return result;
     }
     evaluate_jacobian(equations, chain, ws.kinematics, ws.jacobian);
-    ws.normal_matrix.noalias() = ws.jacobian * ws.jacobian.transpose();
-    ws.normal_matrix.diagonal().array() += options.damping * ws.residual.squaredNorm() + 1e-14;
-    ws.factor.compute(ws.normal_matrix);
-    if (ws.factor.info() != Eigen::Success) {
+    // The lower triangle of J J^T + lambda^2 I as dot products of J's rows, made contiguous in a
+    // transposed copy (the blocked GEMM took 5 times as many instructions here), then factored in
+    // place (dense_cholesky.hpp).
+    const Eigen::Index m = ws.jacobian.rows();
+    ws.jacobian_transpose = ws.jacobian.transpose();
+    auto& N = ws.normal_matrix;
+    for (Eigen::Index c = 0; c < m; ++c) {
+      for (Eigen::Index r = c; r < m; ++r) N(r, c) = ws.jacobian_transpose.col(r).dot(ws.jacobian_transpose.col(c));
+    }
+    N.diagonal().array() += options.damping * ws.residual.squaredNorm() + 1e-14;
+    if (!detail::cholesky_factor(N)) {
       result.status = SolveStatus::singular;
       return result;
     }
-    ws.multipliers = ws.factor.solve(ws.residual);
-    ws.step.noalias() = -ws.jacobian.transpose() * ws.multipliers;
+    ws.multipliers = ws.residual;
+    detail::cholesky_solve(N, ws.multipliers);
+    ws.step.noalias() = -ws.jacobian_transpose.lazyProduct(ws.multipliers);
     // Only once the primary rows hold: before, the damped null space is too rough a guide and the
     // secondary steps would slow the primary's quadratic convergence.
     if (secondary && primary_done && ws.centring.cwiseAbs().maxCoeff() > 0.0) {
       // A = J2 - (J2 J^T) (J J^T + lambda^2)^-1 J: the secondary rows seen through the null space,
       // computed as J2 - Y^T J with Y = (J J^T + lambda^2)^-1 (J J2^T), a few columns only.
-      ws.cross.noalias() = ws.jacobian * ws.centring_jacobian.transpose();
-      ws.factor.solveInPlace(ws.cross);
+      ws.cross.noalias() = ws.jacobian.lazyProduct(ws.centring_jacobian.transpose());
+      detail::cholesky_solve(N, ws.cross);
       ws.projected = ws.centring_jacobian;
-      ws.projected.noalias() -= ws.cross.transpose() * ws.jacobian;
+      ws.projected.noalias() -= ws.cross.transpose().lazyProduct(ws.jacobian);
       ws.centring.noalias() += ws.centring_jacobian * ws.step;
-      ws.secondary_normal.noalias() = ws.projected * ws.projected.transpose();
+      ws.secondary_normal.noalias() = ws.projected.lazyProduct(ws.projected.transpose());
       ws.secondary_normal.diagonal().array() += 1e-6;
-      ws.secondary_factor.compute(ws.secondary_normal);
-      ws.step.noalias() -= ws.projected.transpose() * ws.secondary_factor.solve(ws.centring);
+      if (detail::cholesky_factor(ws.secondary_normal)) {
+        detail::cholesky_solve(ws.secondary_normal, ws.centring);
+        ws.step.noalias() -= ws.projected.transpose() * ws.centring;
+      }
     }
     const double largest = ws.step.cwiseAbs().maxCoeff();
     if (largest > options.max_step) ws.step *= options.max_step / largest;

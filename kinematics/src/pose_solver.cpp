@@ -1,5 +1,7 @@
 #include "rrsim/kinematics/pose_solver.hpp"
 
+#include "dense_cholesky.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -40,37 +42,6 @@ void clamp_to_limits(const Chain& chain, Eigen::VectorXd& q) {
 
 /// Steps below this (radians) turn the joints' cosines and sines by the Taylor series below.
 constexpr double kSeriesStep = 0.75;
-
-/// Solves A x = b for a symmetric positive definite A by Cholesky on its lower triangle (A is
-/// overwritten by the factor, b by x); false when A is not positive definite. Written out for
-/// the fixed 3x3 and 6x6: Eigen's LLT of a 6x6 took 4 times as many instructions (callgrind).
-template <int N>
-bool cholesky_solve(Eigen::Matrix<double, N, N>& A, Eigen::Matrix<double, N, 1>& b) {
-  for (int j = 0; j < N; ++j) {
-    double d = A(j, j);
-    for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
-    if (!(d > 0.0)) return false;
-    d = std::sqrt(d);
-    A(j, j) = d;
-    const double inverse = 1.0 / d;
-    for (int i = j + 1; i < N; ++i) {
-      double v = A(i, j);
-      for (int k = 0; k < j; ++k) v -= A(i, k) * A(j, k);
-      A(i, j) = v * inverse;
-    }
-  }
-  for (int i = 0; i < N; ++i) {
-    double v = b[i];
-    for (int k = 0; k < i; ++k) v -= A(i, k) * b[k];
-    b[i] = v / A(i, i);
-  }
-  for (int i = N - 1; i >= 0; --i) {
-    double v = b[i];
-    for (int k = i + 1; k < N; ++k) v -= A(k, i) * b[k];
-    b[i] = v / A(i, i);
-  }
-  return true;
-}
 
 /// Exact cosines and sines of ws.q.
 void set_cos_sin(int n, PoseWorkspace& ws) {
@@ -222,10 +193,11 @@ void iterate(const Chain& chain, const Goal& goal, const SolverSettings& setting
     }
     A.diagonal().array() += options.damping * error * error + options.bias;
     Vector y = e;
-    if (!cholesky_solve<Rows>(A, y)) {
+    if (!detail::cholesky_factor(A)) {
       result.status = SolveStatus::singular;
       return;
     }
+    detail::cholesky_solve(A, y);
     ws.step.noalias() = Jt.template leftCols<Rows>() * y;
     const double largest = ws.step.cwiseAbs().maxCoeff();
     if (largest > options.max_step) ws.step *= options.max_step / largest;

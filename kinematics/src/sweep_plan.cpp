@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <string>
 #include <variant>
 
 namespace rrsim {
@@ -248,23 +248,35 @@ Vec3 positioned_target(const SweepPlan& plan, const ConstraintEquations& equatio
 }
 
 std::string describe(const SweepPlan& plan, const ConstraintEquations& equations, const Scene& scene) {
-  std::ostringstream out;
+  // Appended to one string (an ostringstream took 12k instructions of a 280k paper14 solve).
+  std::string out;
+  out.reserve(32 * plan.blocks.size());
   for (std::size_t b = 0; b < plan.blocks.size(); ++b) {
     const SynthesisBlock& block = plan.blocks[b];
-    out << (b ? "; " : "") << to_string(block.kind);
+    if (b) out += "; ";
+    out += to_string(block.kind);
     if (block.passage >= 0) {
       const PassageEquations& p = equations.passages[block.passage];
-      out << " " << scene.obstacles[p.obstacle].name << " by L" << p.link;
+      out += ' ';
+      out += scene.obstacles[p.obstacle].name;
+      out += " by L";
+      out += std::to_string(p.link);
     }
     if (block.contact >= 0) {
       const ContactEquations& c = equations.contacts[block.contact];
-      out << " " << scene.obstacles[c.obstacle_index].name << " by L" << c.link;
+      out += ' ';
+      out += scene.obstacles[c.obstacle_index].name;
+      out += " by L";
+      out += std::to_string(c.link);
     }
-    out << " (";
-    for (int k = 0; k < block.joint_count; ++k) out << (k ? ", J" : "J") << block.joints[k] + 1;
-    out << ")";
+    out += " (";
+    for (int k = 0; k < block.joint_count; ++k) {
+      out += k ? ", J" : "J";
+      out += std::to_string(block.joints[k] + 1);
+    }
+    out += ')';
   }
-  return out.str();
+  return out;
 }
 
 }  // namespace rrsim

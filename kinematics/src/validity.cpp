@@ -107,16 +107,40 @@ void check_self_clearance(const Scene& scene, const KinematicsWorkspace& ws, Val
   const int links = scene.robot.dof() + 1;
   report.self_clearance = kInf;
   const auto& lengths = scene.robot.lengths;
-  for (int i = 0; i < links; ++i) {
-    const Vec3 mid_i = 0.5 * (ws.points[i] + ws.points[i + 1]);
-    for (int j = i + 2; j < links; ++j) {
-      // Each segment lies within half its length of its midpoint: a lower bound that settles far pairs.
-      const Vec3 mid_j = 0.5 * (ws.points[j] + ws.points[j + 1]);
-      const double bound = (mid_i - mid_j).norm() - 0.5 * (lengths[i] + lengths[j]) - 2.0 * scene.robot.radius;
-      if (bound >= report.self_clearance) continue;
-      const double d = segment_segment_distance(link_segment(ws, i), link_segment(ws, j)).distance -
-                       2.0 * scene.robot.radius;
-      if (d < report.self_clearance) {
+  const double diameter = 2.0 * scene.robot.radius;
+  // Each segment lies within half its length of its midpoint: |m_i - m_j| - (l_i + l_j) / 2 is a
+  // lower bound of the pair's distance. The pair of least bound is measured first, so that the
+  // bound then settles nearly every other pair; the rest go in index order as before. The result
+  // is the least distance and, among equal ones, the first pair in index order (as one pass in
+  // index order finds it); kSlack keeps round-off in the bound from dropping a pair.
+  constexpr double kSlack = 1e-12;
+  constexpr int kMaxLinks = 66;
+  std::array<Vec3, kMaxLinks> mid;
+  for (int i = 0; i < links; ++i) mid[i] = 0.5 * (ws.points[i] + ws.points[i + 1]);
+  std::array<double, kMaxLinks * (kMaxLinks - 1) / 2> bound;
+  double least = kInf;
+  int least_i = -1, least_j = -1;
+  for (int i = 0, k = 0; i < links; ++i) {
+    for (int j = i + 2; j < links; ++j, ++k) {
+      bound[k] = (mid[i] - mid[j]).norm() - 0.5 * (lengths[i] + lengths[j]) - diameter;
+      if (bound[k] < least) {
+        least = bound[k];
+        least_i = i;
+        least_j = j;
+      }
+    }
+  }
+  if (least_i < 0) return;
+  report.self_clearance =
+      segment_segment_distance(link_segment(ws, least_i), link_segment(ws, least_j)).distance - diameter;
+  report.self_pair_first = least_i;
+  report.self_pair_second = least_j;
+  for (int i = 0, k = 0; i < links; ++i) {
+    for (int j = i + 2; j < links; ++j, ++k) {
+      if (bound[k] - kSlack > report.self_clearance || (i == least_i && j == least_j)) continue;
+      const double d = segment_segment_distance(link_segment(ws, i), link_segment(ws, j)).distance - diameter;
+      const bool earlier = i < report.self_pair_first || (i == report.self_pair_first && j < report.self_pair_second);
+      if (d < report.self_clearance || (d == report.self_clearance && earlier)) {
         report.self_clearance = d;
         report.self_pair_first = i;
         report.self_pair_second = j;

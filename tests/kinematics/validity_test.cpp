@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include "rrsim/geometry/clearance.hpp"
+
 #include <cmath>
+#include <limits>
+#include <random>
 #include <variant>
 
 namespace rrsim {
@@ -123,6 +127,48 @@ TEST(Validity, MarginIsRequiredClearance) {
   EXPECT_TRUE(check_configuration(scene, ws, q).valid);
   scene.solver.margin = clearance * 1.5;
   EXPECT_FALSE(check_configuration(scene, ws, q).valid);
+}
+
+// The self-clearance's pruning (least bound first) gives what measuring every pair in index order
+// gives: the least distance and, among equal ones, the first pair. Random configurations, folded
+// ones (colliding) and the straight chain (collinear links, where the bound is exact) of each scene.
+TEST(Validity, SelfClearanceEqualsTheExhaustiveMinimum) {
+  std::mt19937_64 rng(7);
+  int colliding = 0;
+  for (const Reference& ref : references()) {
+    const Scene scene = load_sample(ref.scene);
+    const Chain& chain = scene.robot;
+    KinematicsWorkspace ws(chain);
+    for (int k = 0; k < 400; ++k) {
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(chain.dof());
+      if (k > 0) {
+        for (int i = 0; i < chain.dof(); ++i) {
+          std::uniform_real_distribution<double> u(chain.limits[i].lower, chain.limits[i].upper);
+          q[i] = u(rng);
+        }
+      }
+      const ValidityReport report = check_configuration(scene, ws, q);
+      double least = std::numeric_limits<double>::infinity();
+      int first = -1, second = -1;
+      const int links = chain.dof() + 1;
+      for (int i = 0; i < links; ++i) {
+        for (int j = i + 2; j < links; ++j) {
+          const double d = segment_segment_distance({ws.points[i], ws.points[i + 1]}, {ws.points[j], ws.points[j + 1]})
+                               .distance - 2.0 * chain.radius;
+          if (d < least) {
+            least = d;
+            first = i;
+            second = j;
+          }
+        }
+      }
+      ASSERT_EQ(report.self_clearance, least) << ref.scene << " configuration " << k;
+      ASSERT_EQ(report.self_pair_first, first) << ref.scene << " configuration " << k;
+      ASSERT_EQ(report.self_pair_second, second) << ref.scene << " configuration " << k;
+      colliding += least < 0.0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(colliding, 10);  // the comparison covers self-colliding configurations too
 }
 
 TEST(Validity, WrongSizeConfigurationIsAProblemNotACrash) {

@@ -35,16 +35,15 @@ struct NewtonWorkspace {
   KinematicsWorkspace kinematics;
   Eigen::VectorXd residual;
   Eigen::MatrixXd jacobian;
-  Eigen::MatrixXd normal_matrix;
+  Eigen::MatrixXd jacobian_transpose;  ///< J^T, its columns the rows of J (contiguous for J J^T)
+  Eigen::MatrixXd normal_matrix;      ///< J J^T + lambda^2 I, then its Cholesky factor (lower triangle)
   Eigen::VectorXd multipliers;
   Eigen::VectorXd step;
-  Eigen::LLT<Eigen::MatrixXd> factor;
   Eigen::VectorXd centring;           ///< secondary residual, one row per passage
   Eigen::MatrixXd centring_jacobian;
   Eigen::MatrixXd cross;              ///< (J J^T + lambda^2)^-1 J J2^T
   Eigen::MatrixXd projected;          ///< A, the secondary Jacobian in the primary null space
-  Eigen::MatrixXd secondary_normal;
-  Eigen::LLT<Eigen::MatrixXd> secondary_factor;
+  Eigen::MatrixXd secondary_normal;   ///< A A^T + mu I, then its Cholesky factor
 };
 
 /// Largest metric and angular entries of a stacked residual (rows per constraint_equations.hpp).
