@@ -423,34 +423,57 @@ MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eig
   if (found) waypoints = std::move(forward);
 
   // Else backward from the goal (G_k solved from G_(k+1): the arm pulled back along the route), and
-  // at each G_k a seam F_k -> G_k where the forward nodes reach.
+  // at each G_k a seam F_k -> G_k where the forward nodes reach; when none holds, seams between the
+  // last forward and the first backward nodes, nearest in joint space first.
   std::string backward_failure, seam_failure;
   if (!found && !planner.expired()) {
-    std::vector<std::vector<Eigen::VectorXd>> tails;  // tails[j]: the waypoints after G_(K-1-j) up to G_(K-j)
-    Eigen::VectorXd g = goal_q;
+    std::vector<Eigen::VectorXd> G(K + 1);
+    std::vector<std::vector<Eigen::VectorXd>> tail(K);  // tail[k]: the waypoints after G_k up to G_(k+1)
+    G[K] = goal_q;
+    std::size_t first = K;  // the earliest backward node
+    const auto join = [&](std::size_t i, std::size_t j, const std::vector<Eigen::VectorXd>& seam) {
+      waypoints.assign(forward.begin(), forward.begin() + static_cast<std::ptrdiff_t>(forward_end[i]));
+      waypoints.insert(waypoints.end(), seam.begin(), seam.end());
+      for (std::size_t k = j; k < K; ++k) waypoints.insert(waypoints.end(), tail[k].begin(), tail[k].end());
+      found = true;
+    };
     for (std::size_t k = K - 1; k >= 1 && !found && !planner.expired(); --k) {
-      std::optional<Eigen::VectorXd> next = planner.solve(s[k], g);
+      std::optional<Eigen::VectorXd> next = planner.solve(s[k], G[k + 1]);
       if (!next) {
         backward_failure = "no middle configuration with the tool " + planner.where(s[k]) + ": " + planner.last_problem();
         break;
       }
-      std::vector<Eigen::VectorXd> segment;
-      if (!planner.connect(*next, s[k], g, s[k + 1], options.max_depth, segment)) {
+      if (!planner.connect(*next, s[k], G[k + 1], s[k + 1], options.max_depth, tail[k])) {
         backward_failure = planner.failure();
         break;
       }
-      tails.push_back(std::move(segment));
-      g = *next;
+      G[k] = *next;
+      first = k;
       if (k >= F.size()) continue;
       std::vector<Eigen::VectorXd> seam;
-      if (!planner.connect(F[k], s[k], g, s[k], options.max_depth, seam)) {
+      if (planner.connect(F[k], s[k], G[k], s[k], options.max_depth, seam)) {
+        join(k, k, seam);
+      } else {
         seam_failure = planner.failure();
-        continue;
       }
-      waypoints.assign(forward.begin(), forward.begin() + static_cast<std::ptrdiff_t>(forward_end[k]));
-      waypoints.insert(waypoints.end(), seam.begin(), seam.end());
-      for (auto it = tails.rbegin(); it != tails.rend(); ++it) waypoints.insert(waypoints.end(), it->begin(), it->end());
-      found = true;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    for (std::size_t i = F.size() > options.seam_nodes ? F.size() - options.seam_nodes : 0; i < F.size(); ++i) {
+      for (std::size_t j = first; j < std::min(K, first + options.seam_nodes); ++j) {
+        if (s[i] < s[j]) pairs.emplace_back(i, j);
+      }
+    }
+    std::sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
+      return (F[a.first] - G[a.second]).norm() < (F[b.first] - G[b.second]).norm();
+    });
+    for (const auto& [i, j] : pairs) {
+      if (found || planner.expired()) break;
+      std::vector<Eigen::VectorXd> seam;
+      if (planner.connect(F[i], s[i], G[j], s[j], options.max_depth, seam)) {
+        join(i, j, seam);
+      } else {
+        seam_failure = planner.failure();
+      }
     }
   }
   result.expired = planner.was_expired();

@@ -69,26 +69,22 @@ TEST(MiddleConfigurations, StraightMoveWhenNothingIsInTheWay) {
   }
 }
 
-TEST(MiddleConfigurations, BlockedApproachIsReported) {
-  // A ball across the tool's way from the start down to wall1's hole, clear of the start and of
-  // the goal configuration: the tool's route to the opening is shut.
-  Scene scene = load_sample("paper12");
+TEST(MiddleConfigurations, TooFewMiddleConfigurationsAreReported) {
+  // One middle configuration before the first wall, then straight to the goal, with no
+  // subdivision and no seams: the walls stop the straight moves, and the failure says where.
+  const Scene scene = load_sample("paper12");
   const Eigen::VectorXd goal = goal_solution(scene);
-  const Wall& wall1 = std::get<Wall>(scene.obstacles.front().shape);
-  const Vec3 hole = wall1.center + wall1.openings.front().at.x() * wall1.u + wall1.openings.front().at.y() * wall1.v;
-  const Vec3 start_tool = tool_pose(scene.robot, *scene.start).translation();
-  const Vec3 approach = hole - 0.12 * wall1.normal;
-  scene.obstacles.push_back({"plug", Ball{start_tool + 0.5 * (approach - start_tool), 0.1}});
-  KinematicsWorkspace ws(scene.robot);
-  const ValidityReport at_goal = check_configuration(scene, ws, goal);
-  ASSERT_TRUE(at_goal.valid) << at_goal.problems.front();  // else the case would test nothing
-  const ValidityReport at_start = check_configuration(scene, ws, *scene.start, {.require_goal = false, .require_passages = false});
-  ASSERT_TRUE(at_start.valid) << at_start.problems.front();
-  const MiddleConfigurationPath path = plan_middle_configurations(scene, goal);
+  MiddleConfigurationOptions options;
+  options.spacing = 10.0;
+  options.free_spacing = 10.0;
+  options.max_depth = 0;
+  options.seam_nodes = 0;
+  const MiddleConfigurationPath path = plan_middle_configurations(scene, goal, options);
   EXPECT_FALSE(path.found);
   EXPECT_FALSE(path.expired);
   EXPECT_TRUE(path.waypoints.empty());
-  EXPECT_NE(path.failure.find("before wall1"), std::string::npos) << path.failure;
+  EXPECT_NE(path.failure.find("from the start: "), std::string::npos) << path.failure;
+  EXPECT_NE(path.failure.find("wall"), std::string::npos) << path.failure;
 }
 
 TEST(MiddleConfigurations, ExpiredDeadlineStops) {

@@ -22,7 +22,8 @@
 /// The middle configurations are solved forward from the start, each warm-started from the one
 /// before; where that gets stuck, backward from the goal solution (the arm pulled back along the
 /// route), and the two are joined at the first route arc, seen from the goal, where the segment
-/// between the forward and the backward configuration is valid.
+/// between the forward and the backward configuration is valid; when they do not meet, the last
+/// few forward nodes are tried against the first few backward ones, nearest in joint space first.
 /// Between consecutive middle configurations the robot moves linearly in joint space; a segment
 /// that check_motion() (path_validity.hpp) does not prove valid gets a middle configuration at
 /// the mid route arc, solved from the joint-space midpoint, and both halves are checked again,
@@ -40,9 +41,10 @@ namespace rrsim {
 struct MiddleConfigurationOptions {
   double spacing = 0.03;         ///< metres of tool route between middle configurations from the approach point on
   double free_spacing = 0.15;    ///< metres of tool route between them on the way from the start to the approach point
-  double approach = 0.12;        ///< metres in front of the first opening where the tool lines up with it
+  double approach = 0.2;         ///< metres in front of the first opening where the tool lines up with it
   double contact_gap = 0.004;    ///< metres of clearance the contact rows keep
   int contact_rounds = 6;        ///< solves per middle configuration, each adding the contacts the last one touched
+  std::size_t seam_nodes = 3;    ///< last forward and first backward nodes paired for seams when they do not overlap
   int max_depth = 6;             ///< subdivisions of a segment that fails the motion check
   int max_iterations = 80;       ///< Newton iterations per solve
   int nearest_passes = 1;        ///< steps along the solution set towards the warm start after each solve
