@@ -182,6 +182,8 @@ std::vector<BackboneKey> backbone_keys(const Chain& chain, const ConstraintEquat
 
 BackboneCurve make_backbone(const Chain& chain, const std::vector<BackboneKey>& keys, int bulge_turn) {
   BackboneCurve curve;
+  curve.points.reserve(1 + kSamplesPerPiece * keys.size());
+  curve.arc.reserve(1 + kSamplesPerPiece * keys.size());
   curve.points.push_back(keys.front().position);
   curve.arc.push_back(0.0);
   curve.planned_arc.assign(keys.back().point_index + 1, 0.0);

@@ -196,7 +196,7 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
     NewtonWorkspace newton(chain, equations);
     const Eigen::VectorXd initial = seed == 1 ? start : initial_value(scene, equations, ws, start, seed == 0 ? 0 : seed - 1);
     if (attempt == 0) out.initial = initial;
-    forward_kinematics(chain, ws, initial);
+    if (seed == 1) forward_kinematics(chain, ws, initial);  // initial_value() leaves ws at its result
     const SweepPlan plan = plan_sweep(chain, equations, ws);
     if (attempt == 0) {
       out.plan = describe(plan, equations, scene);

@@ -88,14 +88,14 @@ SolveResult solve_newton(const Chain& chain, const ConstraintEquations& equation
       return result;
     }
     evaluate_jacobian(equations, chain, ws.kinematics, ws.jacobian);
-    // The lower triangle of J J^T + lambda^2 I as dot products of J's rows, made contiguous in a
+    // The upper triangle of J J^T + lambda^2 I as dot products of J's rows, made contiguous in a
     // transposed copy (the blocked GEMM took 5 times as many instructions here), then factored in
     // place (dense_cholesky.hpp).
     const Eigen::Index m = ws.jacobian.rows();
     ws.jacobian_transpose = ws.jacobian.transpose();
     auto& N = ws.normal_matrix;
     for (Eigen::Index c = 0; c < m; ++c) {
-      for (Eigen::Index r = c; r < m; ++r) N(r, c) = ws.jacobian_transpose.col(r).dot(ws.jacobian_transpose.col(c));
+      for (Eigen::Index r = c; r < m; ++r) N(c, r) = ws.jacobian_transpose.col(r).dot(ws.jacobian_transpose.col(c));
     }
     N.diagonal().array() += options.damping * ws.residual.squaredNorm() + 1e-14;
     if (!detail::cholesky_factor(N)) {

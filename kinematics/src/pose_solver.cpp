@@ -189,7 +189,7 @@ void iterate(const Chain& chain, const Goal& goal, const SolverSettings& setting
       }
     }
     for (int r = 0; r < Rows; ++r) {
-      for (int c = 0; c <= r; ++c) A(r, c) = Jt.col(r).dot(Jt.col(c));
+      for (int c = 0; c <= r; ++c) A(c, r) = Jt.col(r).dot(Jt.col(c));  // the upper triangle (dense_cholesky.hpp)
     }
     A.diagonal().array() += options.damping * error * error + options.bias;
     Vector y = e;

@@ -36,7 +36,7 @@ struct NewtonWorkspace {
   Eigen::VectorXd residual;
   Eigen::MatrixXd jacobian;
   Eigen::MatrixXd jacobian_transpose;  ///< J^T, its columns the rows of J (contiguous for J J^T)
-  Eigen::MatrixXd normal_matrix;      ///< J J^T + lambda^2 I, then its Cholesky factor (lower triangle)
+  Eigen::MatrixXd normal_matrix;      ///< J J^T + lambda^2 I, then its Cholesky factor (upper triangle)
   Eigen::VectorXd multipliers;
   Eigen::VectorXd step;
   Eigen::VectorXd centring;           ///< secondary residual, one row per passage
