@@ -89,6 +89,7 @@ class MiddlePlanner {
     newton.max_iterations = options.max_iterations;
     newton.tolerance = {1e-9, 1e-9};
     newton.centre_passages = false;  // the body follows the route; centring would slide it along the openings
+    newton.max_step = options.max_step;
     newton_ = newton;
   }
 

@@ -47,6 +47,7 @@ struct MiddleConfigurationOptions {
   std::size_t seam_nodes = 3;    ///< last forward and first backward nodes paired for seams when they do not overlap
   int max_depth = 6;             ///< subdivisions of a segment that fails the motion check
   int max_iterations = 80;       ///< Newton iterations per solve
+  double max_step = 0.1;         ///< radians per joint per Newton iteration (small: a contact row is met before a link is through)
   int nearest_passes = 1;        ///< steps along the solution set towards the warm start after each solve
   double ik_tolerance = 0.01;    ///< metres (and radians): the largest residual a middle configuration may keep
   bool thin_passages = false;    ///< hold every wall's link by the thin model (its line through the opening's centre)
