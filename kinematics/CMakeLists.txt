@@ -18,6 +18,7 @@ rrsim_add_layer(kinematics
     src/analytic/position_orientation.cpp
     src/scene_generator.cpp
     src/path_validity.cpp
+    src/motion_certificate.cpp
     src/path_timing.cpp
     src/path_planner.cpp
     src/middle_configurations.cpp

@@ -2,6 +2,7 @@
 
 #include "rrsim/kinematics/constraint_equations.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/motion_certificate.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -110,7 +111,7 @@ class Planner {
       return false;
     }
     --checks_left_;
-    const MotionCheck check = check_motion(scene_, ws_, qa, qb, search_motion_);
+    const MotionCheck check = certify_motion(scene_, ws_, qa, qb, search_motion_);
     if (check.valid) {
       out.push_back(qb);
       return true;
@@ -221,7 +222,7 @@ class Planner {
         why << "the body lags " << lag << " m behind its own track in an opening";
         check.problem = why.str();
       } else {
-        check = check_motion(scene_, ws_, q, next, search_motion_);
+        check = certify_motion(scene_, ws_, q, next, search_motion_);
       }
       if (check.valid) {
         out.push_back(next);
@@ -250,7 +251,7 @@ class Planner {
     while (true) {
       report("straightening towards the start, " + std::to_string(out.size()) + " waypoints");
       if (out_of_time()) return false;
-      if (check_motion(scene_, ws_, q, target, search_motion_).valid) {
+      if (certify_motion(scene_, ws_, q, target, search_motion_).valid) {
         out.push_back(target);
         return true;
       }
@@ -259,7 +260,7 @@ class Planner {
       const Eigen::VectorXd aim = from + a * (target - from);
       Eigen::VectorXd next = q;
       track(none, no_body, 0.0, aim, 0.0, next, 1.0, 0.0);
-      if (check_motion(scene_, ws_, q, next, search_motion_).valid) {
+      if (certify_motion(scene_, ws_, q, next, search_motion_).valid) {
         out.push_back(next);
         q = next;
         alpha = a;
@@ -298,34 +299,33 @@ class Planner {
     }
   }
 
-  /// Where the body that is no longer followed goes: from J1 along the base's axis for `rise`,
-  /// then straight to the polyline's point at `lock`, as long as that part of the body.
+  /// Where the body that is no longer followed goes, a hairpin as long as that part of the body:
+  /// from J1 up the base's axis for `rise`, across to the point as high above the polyline's
+  /// point at `lock`, and down to it (so that the two legs keep that point's distance from the
+  /// axis apart). Until the body is long enough for it, the legs are shorter than the body.
   struct Parking {
     bool valid = false;
-    Vec3 origin = Vec3::Zero(), up = Vec3::UnitZ(), down = Vec3::UnitZ();
-    double rise = 0.0;
-    Vec3 at(double s) const { return s <= rise ? Vec3(origin + s * up) : Vec3(origin + rise * up + (s - rise) * down); }
+    Polyline curve;
+    Vec3 at(double s) const { return curve.at(s); }
   };
 
   Parking parking(const Polyline& reference, double lock, double d) const {
     Parking park;
     const Vec3 j1 = reference.points.front();
     const Vec3 base = scene_.robot.base.translation();
-    park.origin = j1;
-    park.up = (j1 - base).norm() > 1e-9 ? Vec3((j1 - base).normalized()) : Vec3(scene_.robot.base.linear().col(2));
-    const Vec3 a = reference.at(std::max(lock, 0.0)) - j1;
+    const Vec3 up = (j1 - base).norm() > 1e-9 ? Vec3((j1 - base).normalized()) : Vec3(scene_.robot.base.linear().col(2));
+    const Vec3 end = reference.at(std::max(lock, 0.0));
+    const double height = up.dot(end - j1);
+    const Vec3 across = (end - j1) - height * up;
     const double length = std::max(lock, 0.0) + d;
-    // h + |a - h up| is increasing in h, from |a| (at most the arc `lock`) upwards: bisect.
-    double lo = 0.0, hi = length;
-    for (int k = 0; k < 60; ++k) {
-      const double h = 0.5 * (lo + hi);
-      (h + (a - h * park.up).norm() < length ? lo : hi) = h;
+    // rise + |across| + (rise - height) = length.
+    const double rise = std::max({0.5 * (length - across.norm() + height), height, 0.0});
+    const std::vector<Vec3> corners{j1, j1 + rise * up, j1 + rise * up + across, end};
+    for (const Vec3& c : corners) {
+      park.curve.arc.push_back(park.curve.points.empty() ? 0.0 : park.curve.arc.back() + (c - park.curve.points.back()).norm());
+      park.curve.points.push_back(c);
     }
-    park.rise = lo;
-    const Vec3 rest = a - lo * park.up;
-    if (rest.norm() < 1e-9) return park;
-    park.down = rest.normalized();
-    park.valid = true;
+    park.valid = across.norm() > 1e-9;
     return park;
   }
 
@@ -357,8 +357,9 @@ class Planner {
       // The part beyond the last wall (the wrist and tool) trails: followed only weakly, so that it
       // can straighten to come back through the last opening.
       const double trailing = b.arc > trail_arc_ ? options_.trail_weight : 1.0;
-      const double followed = options_.follow_weight * trailing * smoothstep((target_arc - lock) / kBlend);
-      const double parked = park.valid ? options_.park_weight * park_ramp * (1.0 - followed) : 0.0;
+      const double share = smoothstep((target_arc - lock) / kBlend);
+      const double followed = options_.follow_weight * trailing * share;
+      const double parked = park.valid ? options_.park_weight * park_ramp * (1.0 - share) : 0.0;
       const double w = followed + parked;
       if (w <= 0.0) continue;
       const std::size_t li = static_cast<std::size_t>(b.link);
@@ -566,7 +567,7 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
   for (std::size_t k = 0; k + 1 < result.waypoints.size(); ++k) {
     const Eigen::VectorXd& a = result.waypoints[k];
     const Eigen::VectorXd& b = result.waypoints[k + 1];
-    const MotionCheck check = check_motion(scene, ws, a, b, motion);
+    const MotionCheck check = certify_motion(scene, ws, a, b, motion);
     if (!check.valid && problem.empty()) problem = "segment " + std::to_string(k) + " fails: " + check.problem;
     result.min_clearance = std::min(result.min_clearance, check.min_clearance);
     result.mesh_clearance = std::min(result.mesh_clearance, check.mesh_clearance);

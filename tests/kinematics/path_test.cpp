@@ -5,7 +5,9 @@
 #include "rrsim/export/path_files.hpp"
 #include "rrsim/import/result_files.hpp"
 #include "rrsim/import/scene_loader.hpp"
+#include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
+#include "rrsim/kinematics/scene_generator.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,7 +43,10 @@ void expect_valid_path(const char* name, PathMethod method) {
     EXPECT_TRUE(check.valid) << "segment " << k << " at t " << check.invalid_t << ": " << check.problem;
     min_clearance = std::min(min_clearance, check.min_clearance);
   }
-  EXPECT_NEAR(path.min_clearance, min_clearance, 1e-12);
+  // The planner proves its segments pair by pair (motion_certificate.hpp): its smallest measured
+  // clearance cannot be below the true minimum, which the 1 mm samples above miss by at most half
+  // a millimetre (a link moves at most 0.5 mm to the nearest sample).
+  EXPECT_GE(path.min_clearance, min_clearance - 0.5e-3);
   EXPECT_GE(path.min_clearance, scene.solver.margin);
   ASSERT_EQ(path.t.size(), path.waypoints.size());
   EXPECT_EQ(path.t.front(), 0.0);
@@ -117,6 +122,30 @@ TEST(MotionCheck, FindsTheWallOnTheWay) {
   EXPECT_FALSE(check.valid);
   EXPECT_GT(check.invalid_t, 0.0);
   EXPECT_FALSE(check.problem.empty());
+}
+
+TEST(MotionCertificate, FindsTheWallOnTheWayWithFewerSamples) {
+  const Scene scene = load_sample("paper12");
+  KinematicsWorkspace ws(scene.robot);
+  const Eigen::VectorXd qa = *scene.start;
+  Eigen::VectorXd qb = qa;
+  qb[2] = M_PI / 2;  // the whole arm swings down through wall1
+  const MotionCheck dense = check_motion(scene, ws, qa, qb);
+  const MotionCheck certified = certify_motion(scene, ws, qa, qb);
+  EXPECT_FALSE(certified.valid);
+  EXPECT_FALSE(certified.problem.empty());
+  EXPECT_GT(certified.invalid_t, 0.0);
+  // No pair can have crossed into the wall before the dense samples saw it, give or take one step.
+  const double step = 1e-3 / motion_bound(motion_levers(scene.robot), qa, qb);
+  EXPECT_GE(certified.invalid_t, dense.invalid_t - step - 1e-12);
+  // A free swing far from everything is proven with fewer configurations than 1 mm steps.
+  Eigen::VectorXd qc = qa;
+  qc[0] = -0.5;
+  const MotionCheck free_dense = check_motion(scene, ws, qa, qc);
+  const MotionCheck free_certified = certify_motion(scene, ws, qa, qc);
+  ASSERT_TRUE(free_dense.valid) << free_dense.problem;
+  EXPECT_TRUE(free_certified.valid) << free_certified.problem;
+  EXPECT_LT(free_certified.samples, free_dense.samples);
 }
 
 TEST(PathTiming, TrapezoidAndTriangleMeetAtTheCornerDistance) {

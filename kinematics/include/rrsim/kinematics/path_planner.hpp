@@ -18,10 +18,10 @@
 ///     min_q  sum_k w_k |W_k (p_k(q) - P(sigma_k - d))|^2 + mu^2 |q - q_start|^2,
 ///   plus one-sided contact rows (constraint_equations.hpp) that keep every link `contact_gap`
 ///   clear of every obstacle and of the other links, heavily weighted.
-///   A step whose segment fails check_motion() is halved. When the tool tip is back on the
+///   A step whose segment certify_motion() (motion_certificate.hpp) does not prove is halved. When the tool tip is back on the
 ///   base's side of the first wall, the arm connects to the start (below). Returned reversed.
 /// - Waypoints (the paper's method 1): the same connection from start to goal directly.
-/// - Connection: a straight segment where check_motion() proves it; else its midpoint (or, when
+/// - Connection: a straight segment where certify_motion() proves it; else its midpoint (or, when
 ///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
 ///   bounded depth.
 /// Events: between consecutive waypoints, each joint (and the tool tip) whose side of a wall's
@@ -94,7 +94,7 @@ struct PathResult {
   double joint_length = 0.0;              ///< sum of |q_(k+1) - q_k|, radians
   double tool_length = 0.0;               ///< length of the tool tip's path, metres
   double plan_us = 0.0;                   ///< wall time of planning (IK of the goal included)
-  int motion_samples = 0;                 ///< configurations checked on the final segments
+  int motion_samples = 0;                 ///< configurations measured on the final segments (certify_motion)
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
 

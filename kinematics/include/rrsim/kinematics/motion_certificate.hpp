@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// A faster proof that a straight joint-space motion q(t) = qa + t (qb - qa), t in [0, 1], is
+/// valid (spec sections 1 and 4, without the goal-pose and passage conditions): conservative
+/// advancement per pair instead of one sampling step for the whole robot.
+///
+/// Link L (0..n) moves at most  rate_L |dt|,  rate_L = sum_{j <= L} |qb_j - qa_j| lever_jL,
+/// lever_jL = l_j + ... + l_L + radius (the farthest a point of link L can be from joint j's
+/// axis). Each pair -- a link and an obstacle, or two non-adjacent links -- is measured at some
+/// t and next at t + budget / rate, the rate being the link's (for two links i < j, the rate of
+/// j relative to i, by the joints i + 1 .. j alone, the levers measured from them),
+/// the budget the pair's clearance above its bound (the obstacle margin, or 0 between links),
+/// but at least `max_move`. So between two measurements of a pair it cannot lose more than its
+/// clearance above the bound: the pair stays valid throughout, or, where the clearance is under
+/// max_move, no point of its links moves more than max_move between two measurements (the
+/// issue's 1 mm rule, per pair). Both ends get the whole validity test (joint limits too; the
+/// box of limits is convex, so the motion between two ends within them stays within them).
+/// Scenes with mesh obstacles checked against the meshes themselves use check_motion().
+
+#include "rrsim/kinematics/path_validity.hpp"
+
+namespace rrsim {
+
+/// Proves or refutes the motion qa -> qb (radians) as above; `samples` counts the configurations
+/// at which FK ran, min_clearance is the smallest obstacle clearance measured. Stops at the first
+/// pair found below its bound (invalid_t is that t).
+MotionCheck certify_motion(const Scene& scene, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& qa,
+                           const Eigen::Ref<const Eigen::VectorXd>& qb, const MotionOptions& options = {});
+
+}  // namespace rrsim
