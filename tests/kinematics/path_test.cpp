@@ -25,9 +25,7 @@ Scene load_sample(const char* name) {
   return load_scene(std::string(RRSIM_SOURCE_DIR) + "/samples/" + name + ".yaml");
 }
 
-void expect_valid_path(const char* name, PathMethod method) {
-  SCOPED_TRACE(name);
-  const Scene scene = load_sample(name);
+void expect_valid_path(const Scene& scene, PathMethod method) {
   PathOptions options;
   options.method = method;
   const PathResult path = plan_path(scene, options);
@@ -62,8 +60,24 @@ void expect_valid_path(const char* name, PathMethod method) {
   for (const PathEvent& e : path.events) EXPECT_LT(e.index, path.waypoints.size());
 }
 
+void expect_valid_path(const char* name, PathMethod method) {
+  SCOPED_TRACE(name);
+  expect_valid_path(load_sample(name), method);
+}
+
 TEST(PathPlanner, PullBackOnPaper12) { expect_valid_path("paper12", PathMethod::pull_back); }
 TEST(PathPlanner, PullBackOnPaper14) { expect_valid_path("paper14", PathMethod::pull_back); }
+
+// A few generated feasible scenes (fixed seeds; rrsim_bench_plan --generated runs 200): each
+// gets a path that the 1 mm samples confirm, and every wall it threads has its event.
+TEST(PathPlanner, PullBackOnGeneratedScenes) {
+  for (const std::uint64_t seed : {4u, 18u, 22u, 28u}) {
+    SCOPED_TRACE("generated seed " + std::to_string(seed));
+    const GeneratedScene generated = generate_feasible_scene(seed);
+    ASSERT_TRUE(generated.scene.start.has_value());
+    expect_valid_path(generated.scene, PathMethod::pull_back);
+  }
+}
 
 TEST(PathPlanner, NoStartIsBadInput) {
   Scene scene = load_sample("paper12");
