@@ -4,6 +4,7 @@
 #include "rrsim/kinematics/newton_solver.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -114,6 +115,7 @@ class MiddlePlanner {
   /// free to tilt within its play) where that fails, as where the body must bend right behind a
   /// thick wall's far face.
   std::optional<Eigen::VectorXd> solve(double s, const Eigen::VectorXd& q0) {
+    report(s);
     std::string first_problem;
     for (const bool thin : {options_.thin_passages, true}) {
       if (std::optional<Eigen::VectorXd> q = solve_with(s, q0, thin)) return q;
@@ -172,6 +174,15 @@ class MiddlePlanner {
   bool expired() {
     expired_ = expired_ || options_.deadline.expired();
     return expired_;
+  }
+
+  /// Tells options.progress where the tool is, at most about once a second.
+  void report(double s) {
+    if (!options_.progress) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_report_ < std::chrono::seconds(1)) return;
+    last_report_ = now;
+    options_.progress("middle configurations, tool " + where(s));
   }
   bool was_expired() const { return expired_; }
   std::string failure() const { return failure_; }
@@ -380,6 +391,7 @@ class MiddlePlanner {
   std::string failure_, last_problem_;
   int solves_ = 0, checks_ = 0;
   bool expired_ = false;
+  std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace

@@ -32,6 +32,7 @@
 #include "rrsim/kinematics/deadline.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,7 @@ struct MiddleConfigurationOptions {
   bool thin_passages = false;    ///< hold every wall's link by the thin model (its line through the opening's centre)
   MotionOptions motion;          ///< the motion check between waypoints
   Deadline deadline;             ///< checked before every solve and every segment check
+  std::function<void(const std::string&)> progress;  ///< called about once a second while planning
 };
 
 /// What plan_middle_configurations() found.
