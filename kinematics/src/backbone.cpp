@@ -148,6 +148,17 @@ Vec3 point_at_distance(const BackboneCurve& curve, const Vec3& p, double from, d
   return curve.points.back() + tail * reach;
 }
 
+/// R Rot(axis, angle) for a joint about a local coordinate axis: only the two other columns turn.
+Eigen::Matrix3d turned(const Eigen::Matrix3d& R, JointAxis axis, double angle) {
+  const int k = axis == JointAxis::x ? 0 : axis == JointAxis::y ? 1 : 2;
+  const int a = (k + 1) % 3, b = (k + 2) % 3;  // (k, a, b) cyclic: e_a -> c e_a + s e_b, e_b -> c e_b - s e_a
+  const double c = std::cos(angle), s = std::sin(angle);
+  Eigen::Matrix3d out = R;
+  out.col(a) = R.col(a) * c + R.col(b) * s;
+  out.col(b) = R.col(b) * c - R.col(a) * s;
+  return out;
+}
+
 }  // namespace
 
 Vec3 BackboneCurve::at(double s) const {
@@ -213,15 +224,15 @@ double lay_along_backbone(const Chain& chain, const BackboneCurve& curve, int la
                           KinematicsWorkspace& ws) {
   const int n = chain.dof();
   last_joint = std::min(last_joint, n - 1);
-  forward_kinematics(chain, ws, q);
-  // Frames are carried along joint by joint (one FK at the end, not one per joint).
-  Eigen::Matrix3d R = ws.rotations[0];  // R_WL(i), before joint i turns
-  Vec3 joint = ws.points[1];
+  // Frames are carried along joint by joint (one FK at the end, not one per joint), from the
+  // base's, which no joint moves.
+  Eigen::Matrix3d R = chain.base.linear();  // R_WL(i), before joint i turns
+  Vec3 joint = chain.base.translation() + R.col(2) * chain.lengths[0];
   double arc = 0.0;
   double worst = 0.0;
   for (int i = 0; i <= last_joint; ++i) {
     const Vec3 axis = R * axis_vector(chain.axes[i]);
-    const Eigen::Matrix3d R_turned = R * Eigen::AngleAxisd(q[i], axis_vector(chain.axes[i])).toRotationMatrix();
+    const Eigen::Matrix3d R_turned = turned(R, chain.axes[i], q[i]);
     const Vec3 direction = R_turned.col(2);
     const double length = chain.lengths[i + 1];
     const bool planned = i + 2 < static_cast<int>(curve.planned_arc.size());
@@ -258,7 +269,7 @@ double lay_along_backbone(const Chain& chain, const BackboneCurve& curve, int la
       }
     }
     q[i] = std::clamp(q[i] + delta, chain.limits[i].lower, chain.limits[i].upper);
-    R = R * Eigen::AngleAxisd(q[i], axis_vector(chain.axes[i])).toRotationMatrix();
+    R = turned(R, chain.axes[i], q[i]);
     joint += length * R.col(2);
   }
   forward_kinematics(chain, ws, q);

@@ -22,7 +22,7 @@ struct NewtonOptions {
   int max_iterations = 100;
   ConvergenceTolerance tolerance;
   double damping = 1e-2;   ///< lambda^2 = damping |r|^2
-  double max_step = 0.35;  ///< radians per joint per iteration
+  double max_step = 0.5;   ///< radians per joint per iteration (0.35 took one more iteration on paper14 and on the median generated scene)
   bool record_history = false;
   bool centre_passages = true;  ///< use the redundant joints for the secondary rows
   int extra_iterations = 8;     ///< after the primary rows converge, at most this many for the secondary
