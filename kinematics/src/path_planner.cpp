@@ -653,7 +653,10 @@ std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::
   return events;
 }
 
-PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options) {
+namespace {
+
+/// One planning attempt with these options (plan_path() below may make several).
+PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options) {
   const auto started = Clock::now();
   if (!scene.start) throw std::invalid_argument("the scene has no start configuration");
   if (goal_q.size() != scene.robot.dof()) {
@@ -708,6 +711,37 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.status = PathStatus::stuck;
       result.failure = "the planned path fails its own validity test: " + problem;
     }
+  }
+  result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  return result;
+}
+
+/// The pull-back's attempts after the first is stuck: a third of the step (a slower slide finds
+/// its way past joints entering thick walls), then also the whole body following its track
+/// (its old form; it passes where the openings alone leave the body free to jam).
+std::vector<PathOptions> retry_options(const PathOptions& options) {
+  std::vector<PathOptions> retries;
+  if (options.method != PathMethod::pull_back || !options.retry) return retries;
+  PathOptions finer = options;
+  finer.step = options.step / 3.0;
+  retries.push_back(finer);
+  PathOptions whole_body = finer;
+  whole_body.follow_weight = 1.0;
+  whole_body.opening_weight = 0.01;
+  whole_body.max_lag = 0.05;
+  retries.push_back(whole_body);
+  return retries;
+}
+
+}  // namespace
+
+PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options) {
+  const auto started = Clock::now();
+  PathResult result = plan_once(scene, goal_q, options);
+  for (const PathOptions& retry : retry_options(options)) {
+    if (result.status != PathStatus::stuck) break;
+    PathResult again = plan_once(scene, goal_q, retry);
+    if (again.status != PathStatus::stuck) result = std::move(again);
   }
   result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   return result;
