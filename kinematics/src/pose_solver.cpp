@@ -51,33 +51,45 @@ void set_cos_sin(int n, PoseWorkspace& ws) {
   }
 }
 
+/// Steps up to this (radians) take the short Taylor series below (to d^8 and d^7: truncation
+/// below 6e-18), as most steps near convergence do; larger ones the long one.
+constexpr double kShortSeriesStep = 0.05;
+
 /// Moves ws.q by ws.step into the limits and turns the cosines and sines by the step d actually
 /// taken: angle addition with cos d and sin d from their Taylor series to d^16 and d^15
-/// (truncation below 2e-17 for |d| <= kSeriesStep; about a tenth of the library's time), then
-/// renormalised so that round-off does not accumulate. Larger steps take the library's.
+/// (truncation below 2e-17 for |d| <= kSeriesStep; about a tenth of the library's time), or to
+/// d^8 and d^7 when no joint moves more than kShortSeriesStep, then renormalised so that
+/// round-off does not accumulate. Larger steps take the library's.
 void advance(const Chain& chain, PoseWorkspace& ws) {
   constexpr double s3 = -1.0 / 6, s5 = 1.0 / 120, s7 = -1.0 / 5040, s9 = 1.0 / 362880, s11 = -1.0 / 39916800,
                    s13 = 1.0 / 6227020800, s15 = -1.0 / 1307674368000;
   constexpr double c2 = -0.5, c4 = 1.0 / 24, c6 = -1.0 / 720, c8 = 1.0 / 40320, c10 = -1.0 / 3628800,
                    c12 = 1.0 / 479001600, c14 = -1.0 / 87178291200, c16 = 1.0 / 20922789888000;
+  using Column = Eigen::Array<double, Eigen::Dynamic, 1, 0, 64, 1>;
   const int n = chain.dof();
   auto& d = ws.turn;
+  double largest = 0.0;
   for (int i = 0; i < n; ++i) {
     const double before = ws.q[i];
     ws.q[i] = std::clamp(before + ws.step[i], chain.limits[i].lower, chain.limits[i].upper);
     d[i] = ws.q[i] - before;
+    largest = std::max(largest, std::abs(d[i]));
   }
-  const auto x2 = (d * d).eval();
-  const auto sd = (d * (1.0 + x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * (s11 + x2 * (s13 + x2 * s15))))))))
-                      .eval();
-  const auto cd =
-      (1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * (c8 + x2 * (c10 + x2 * (c12 + x2 * (c14 + x2 * c16)))))))).eval();
-  const auto c = (ws.cosines * cd - ws.sines * sd).eval();
-  const auto s = (ws.sines * cd + ws.cosines * sd).eval();
-  const auto norm = (1.5 - 0.5 * (c * c + s * s)).eval();
+  const Column x2 = d * d;
+  Column sd(n), cd(n);
+  if (largest <= kShortSeriesStep) {
+    sd = d * (1.0 + x2 * (s3 + x2 * (s5 + x2 * s7)));
+    cd = 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * c8)));
+  } else {
+    sd = d * (1.0 + x2 * (s3 + x2 * (s5 + x2 * (s7 + x2 * (s9 + x2 * (s11 + x2 * (s13 + x2 * s15)))))));
+    cd = 1.0 + x2 * (c2 + x2 * (c4 + x2 * (c6 + x2 * (c8 + x2 * (c10 + x2 * (c12 + x2 * (c14 + x2 * c16)))))));
+  }
+  const Column c = ws.cosines * cd - ws.sines * sd;
+  const Column s = ws.sines * cd + ws.cosines * sd;
+  const Column norm = 1.5 - 0.5 * (c * c + s * s);
   ws.cosines = c * norm;
   ws.sines = s * norm;
-  if ((d.abs() > kSeriesStep).any()) {
+  if (largest > kSeriesStep) {
     for (int i = 0; i < n; ++i) {
       if (std::abs(d[i]) <= kSeriesStep) continue;
       ws.cosines[i] = std::cos(ws.q[i]);
