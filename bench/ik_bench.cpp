@@ -410,6 +410,8 @@ GeneratedNumbers generated_table(const Options& opt, Anomalies& anomalies) {
   Tally auto_t, semi_t, newton_t, plain_t, restarts_t;
   std::vector<double> restart_counts;
   std::vector<double> paired_ratio;  // restarts' time / auto's, on scenes both solved
+  std::vector<double> hard_ratio;    // the same, on the scenes where Newton from the plain start fails
+  std::vector<double> hard_auto_us, hard_restarts_us;  // every solve of those scenes
   std::vector<std::string> auto_failures;
   std::map<std::string, int> auto_reasons;
   std::map<int, int> dofs;
@@ -468,6 +470,11 @@ GeneratedNumbers generated_table(const Options& opt, Anomalies& anomalies) {
     restarts_t.add(restarts.ok, restarts.us, restarts.iterations);
     restart_counts.push_back(restarts.restarts);
     if (auto_ok && restarts.ok) paired_ratio.push_back(restarts.us / std::max(auto_us, 1e-9));
+    if (!plain.ok) {
+      if (auto_ok && restarts.ok) hard_ratio.push_back(restarts.us / std::max(auto_us, 1e-9));
+      hard_auto_us.push_back(auto_us);
+      hard_restarts_us.push_back(restarts.us);
+    }
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - started).count();
   std::printf("%d scenes generated (%.2f s), %.2f walls and %.2f balls/pillars per scene; joints:", generated,
@@ -494,6 +501,16 @@ GeneratedNumbers generated_table(const Options& opt, Anomalies& anomalies) {
               "median of the per-scene time ratio %.1fx\n",
               median(auto_t.success_us), median(restarts_t.success_us), speedup_of_successes(auto_t, restarts_t),
               paired_ratio.size(), median(paired_ratio));
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+  };
+  std::printf("  mean time over all solves %.1f us vs %.1f us (%.1fx); on the %zu scenes where Newton from the plain "
+              "start fails: median %.1f us vs %.1f us (%.1fx), per-scene ratio where both solve %.1fx (%zu scenes)\n",
+              mean(auto_t.all_us), mean(restarts_t.all_us), mean(restarts_t.all_us) / std::max(mean(auto_t.all_us), 1e-9),
+              hard_auto_us.size(), median(hard_auto_us), median(hard_restarts_us),
+              median(hard_restarts_us) / std::max(median(hard_auto_us), 1e-9), median(hard_ratio), hard_ratio.size());
   if (!auto_failures.empty()) {
     std::printf("auto failed on %zu scenes; the first of them:\n", auto_failures.size());
     for (std::size_t i = 0; i < std::min<std::size_t>(auto_failures.size(), 12); ++i) {
