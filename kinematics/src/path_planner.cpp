@@ -1,5 +1,6 @@
 #include "rrsim/kinematics/path_planner.hpp"
 
+#include "rrsim/geometry/clearance.hpp"
 #include "rrsim/kinematics/constraint_equations.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
@@ -389,12 +390,12 @@ class Planner {
         g.noalias() += w * jacobian_.transpose() * r;
       }
     }
-    if (contacts_.rows() > 0) {
-      evaluate_residual(contacts_, ws_, contact_residual_);
+    if (near_.rows() > 0) {
+      evaluate_residual(near_, ws_, contact_residual_);
       const double wc = options_.contact_weight;
       f += wc * contact_residual_.squaredNorm();
       if (derivatives && contact_residual_.minCoeff() < 0.0) {
-        evaluate_jacobian(contacts_, chain, ws_, contact_jacobian_);
+        evaluate_jacobian(near_, chain, ws_, contact_jacobian_);
         H.noalias() += wc * contact_jacobian_.transpose() * contact_jacobian_;
         g.noalias() += wc * contact_jacobian_.transpose() * contact_residual_;
       }
@@ -455,6 +456,26 @@ class Planner {
     return worst;
   }
 
+  /// Into near_: the contact rows of contacts_ within kNearContact of their limit at q. One step
+  /// moves no link that far, and a row left out that would have been met only costs the step (its
+  /// motion is proven anyway), so the many far rows need not be evaluated at every iteration.
+  void select_near(const Eigen::VectorXd& q) {
+    constexpr double kNearContact = 0.05;
+    forward_kinematics(scene_.robot, ws_, q);
+    near_.contacts.clear();
+    for (const ContactEquations& c : contacts_.contacts) {
+      const Segment link{ws_.points[static_cast<std::size_t>(c.link)], ws_.points[static_cast<std::size_t>(c.link) + 1]};
+      const bool far =
+          c.obstacle ? keeps_distance(link, *c.obstacle, c.distance + kNearContact)
+                     : segment_segment_distance(link, Segment{ws_.points[static_cast<std::size_t>(c.other_link)],
+                                                              ws_.points[static_cast<std::size_t>(c.other_link) + 1]})
+                               .distance >= c.distance + kNearContact;
+      if (!far) near_.contacts.push_back(c);
+    }
+    contact_residual_.resize(near_.rows());
+    contact_jacobian_.resize(near_.rows(), scene_.robot.dof());
+  }
+
   /// Levenberg-Marquardt on the body-following least squares at retraction d, from q.
   void track(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
              double d, Eigen::VectorXd& q, double start_pull, double previous_pull) {
@@ -465,6 +486,7 @@ class Planner {
     // Levenberg damping, m^2 per rad^2; it may grow far: a one-sided contact row met at its edge
     // leaves only tiny steps that lower the cost.
     double lambda = 1e-4;
+    select_near(q);
     double f = cost(reference, body, lock, start, previous, d, q, true, H, g, start_pull, previous_pull);
     for (int iteration = 0; iteration < 60 && lambda < 1e9; ++iteration) {
       Eigen::MatrixXd A = H;
@@ -533,6 +555,7 @@ class Planner {
   int checks_left_ = 0;
   std::vector<WallCrossing> crossings_;
   ConstraintEquations contacts_;
+  ConstraintEquations near_;  ///< the contacts within kNearContact of their limit where the step began (select_near())
   Eigen::VectorXd contact_residual_;
   Eigen::MatrixXd contact_jacobian_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian_;
