@@ -220,7 +220,7 @@ class Planner {
         check.valid = false;
         std::ostringstream why;
         why.precision(3);
-        why << "the body lags " << lag << " m behind its own track in an opening";
+        why << "the body lags " << lag << " m behind its own track in " << scene_.obstacles[lag_obstacle_].name;
         check.problem = why.str();
       } else {
         check = certify_motion(scene_, ws_, q, next, search_motion_);
@@ -450,7 +450,10 @@ class Planner {
       for (const double delta : window(c)) {
         Vec3 r;
         const Vec3& normal = std::get<Wall>(scene_.obstacles[c.obstacle].shape).normal;
-        if (opening_residual(reference, c, d, delta, r)) worst = std::max(worst, std::abs(normal.dot(r)));
+        if (opening_residual(reference, c, d, delta, r) && std::abs(normal.dot(r)) > worst) {
+          worst = std::abs(normal.dot(r));
+          lag_obstacle_ = c.obstacle;
+        }
       }
     }
     return worst;
@@ -563,6 +566,7 @@ class Planner {
   double trail_arc_ = 0.0;         ///< arc length from which the body trails
   double tip_arc_ = 0.0;           ///< arc length of the tool tip from J1
   int window_link_ = 1;            ///< of the last opening_residual()
+  std::size_t lag_obstacle_ = 0;   ///< the wall where opening_lag() found the largest lag
   Vec3 window_point_ = Vec3::Zero();
   std::vector<double> joint_arc_;  ///< arc length from J1 of joint J(j+1), j = 0..n-1
   Eigen::VectorXd pull_;           ///< per-joint weight of the pull towards the start
