@@ -745,7 +745,8 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
 
 /// The pull-back's attempts after the first is stuck: a third of the step (a slower slide finds
 /// its way past joints entering thick walls), then also the whole body following its track
-/// (its old form; it passes where the openings alone leave the body free to jam).
+/// (its old form; it passes where the openings alone leave the body free to jam), then those
+/// with the contact rows' gap halved, and the finer one with it quartered.
 std::vector<PathOptions> retry_options(const PathOptions& options) {
   std::vector<PathOptions> retries;
   if (options.method != PathMethod::pull_back || !options.retry) return retries;
@@ -757,6 +758,15 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   whole_body.opening_weight = 0.01;
   whole_body.max_lag = 0.05;
   retries.push_back(whole_body);
+  // Then both with the contact rows keeping half the gap (room to pass a tight place), and the
+  // finer slide with a quarter of it.
+  for (PathOptions tighter : {finer, whole_body}) {
+    tighter.contact_gap = options.contact_gap / 2.0;
+    retries.push_back(tighter);
+  }
+  PathOptions tightest = finer;
+  tightest.contact_gap = options.contact_gap / 4.0;
+  retries.push_back(tightest);
   return retries;
 }
 

@@ -63,7 +63,7 @@ struct PathOptions {
   double previous_pull = 0.03;  ///< metres per radian: every joint's pull towards the last waypoint
   double contact_gap = 0.004;   ///< metres of clearance the one-sided contact rows keep while pulling back
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
-  bool retry = true;            ///< pull-back stuck: again with a third of the step, then with the whole body following its track
+  bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
   int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
