@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace rrsim {
@@ -98,15 +99,21 @@ MotionCheck certify_motion(const Scene& scene, KinematicsWorkspace& ws, const Ei
       } else {
         clearance = segment_segment_distance(segment(p.first), segment(p.second)).distance - diameter;
       }
-      if (clearance < bound) {
+      // A pair within a tenth of max_move of its bound is not proven: the steps would vanish.
+      const double budget = clearance - bound;
+      if (budget < 0.1 * options.max_move && !(p.rate == 0.0 && budget >= 0.0)) {
         // The exact report of that configuration names the problem as the validity test does.
         const ValidityReport report = check_configuration(scene, ws, q, end_validity);
         result.valid = false;
         result.invalid_t = t;
-        result.problem = report.problems.empty() ? "clearance below its bound inside the motion" : report.problems.front();
+        const std::string who = p.second < 0 ? "L" + std::to_string(p.first) + " vs " + scene.obstacles[p.obstacle].name
+                                             : "L" + std::to_string(p.first) + " and L" + std::to_string(p.second);
+        result.problem = !report.problems.empty() ? report.problems.front()
+                                                  : who + " come within " + std::to_string(budget) +
+                                                        " m of their bound inside the motion: too close to prove it";
         return result;
       }
-      p.due = p.rate > 0.0 ? t + std::max(clearance - bound, options.max_move) / p.rate : kInf;
+      p.due = p.rate > 0.0 ? t + budget / p.rate : kInf;
     }
     first = false;
   }

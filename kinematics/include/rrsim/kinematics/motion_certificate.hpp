@@ -8,13 +8,13 @@
 /// lever_jL = l_j + ... + l_L + radius (the farthest a point of link L can be from joint j's
 /// axis). Each pair -- a link and an obstacle, or two non-adjacent links -- is measured at some
 /// t and next at t + budget / rate, the rate being the link's (for two links i < j, the rate of
-/// j relative to i, by the joints i + 1 .. j alone, the levers measured from them),
-/// the budget the pair's clearance above its bound (the obstacle margin, or 0 between links),
-/// but at least `max_move`. So between two measurements of a pair it cannot lose more than its
-/// clearance above the bound: the pair stays valid throughout, or, where the clearance is under
-/// max_move, no point of its links moves more than max_move between two measurements (the
-/// issue's 1 mm rule, per pair). Both ends get the whole validity test (joint limits too; the
-/// box of limits is convex, so the motion between two ends within them stays within them).
+/// j relative to i, by the joints i + 1 .. j alone, the levers measured from them), the budget
+/// the pair's clearance above its bound (the obstacle margin, or 0 between links). So between
+/// two measurements of a pair it cannot lose more than its clearance above the bound: the pair
+/// stays valid throughout, a proof for every t, not only the samples. A moving pair that comes
+/// within max_move / 10 of its bound is not proven (the motion is refused; the steps would
+/// vanish). Both ends get the whole validity test (joint limits too; the box of limits is
+/// convex, so the motion between two ends within them stays within them).
 /// Scenes with mesh obstacles checked against the meshes themselves use check_motion().
 
 #include "rrsim/kinematics/path_validity.hpp"
