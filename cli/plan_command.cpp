@@ -30,11 +30,7 @@ struct PlanOptions {
 };
 
 void render_path(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
-    throw InputError(dir, 0, "--render", "cannot create the output folder: " + error.message());
-  }
+  prepare_output_folder(dir, "--render");
   PathPicture picture;
   picture.t = path.t;
   picture.q = path.waypoints;

@@ -63,8 +63,8 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   out << "path of " << path.waypoints.size() << " waypoints (" << path.method << ", " << path.plan_us / 1000.0
       << " ms)\n";
   out << "  joint-space length " << path.joint_length << " rad, tool path " << path.tool_length << " m\n";
-  out << "  min clearance " << path.min_clearance << " m over " << path.motion_samples
-      << " configurations (no robot point moves more than 1 mm between two)\n";
+  out << "  min clearance " << path.min_clearance << " m measured at " << path.motion_samples
+      << " configurations; the motion between them is proven to keep the margin of " << scene.solver.margin << " m\n";
   if (!scene.meshes.empty()) out << "  min clearance to the meshes themselves " << path.mesh_clearance << " m\n";
   out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
       << " s (trapezoidal per segment, stopping at each waypoint)\n";

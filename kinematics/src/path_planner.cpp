@@ -3,6 +3,7 @@
 #include "rrsim/geometry/clearance.hpp"
 #include "rrsim/kinematics/constraint_equations.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/middle_configurations.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 
 #include <Eigen/Cholesky>
@@ -715,11 +716,19 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.failure = planner.stuck();
     }
   } else {
-    forward.push_back(start);
-    found = planner.connect(start, goal_q, options.max_depth, forward);
-    if (!found) {
-      result.failure = "no middle configurations connect the start to the goal within " +
-                       std::to_string(options.max_depth) + " subdivisions: " + planner.last_problem();
+    MiddleConfigurationOptions middle;
+    middle.motion = options.motion;
+    middle.deadline = options.deadline;
+    middle.progress = options.progress;
+    MiddleConfigurationPath m = plan_middle_configurations(scene, goal_q, middle);
+    found = m.found;
+    if (found) {
+      forward = std::move(m.waypoints);
+    } else if (m.expired) {
+      result.status = PathStatus::expired;
+      result.failure = "planning the path (" + m.failure + ")";
+    } else {
+      result.failure = "no middle configurations connect the start to the goal: " + m.failure;
     }
   }
   if (planner.expired()) {
@@ -775,10 +784,23 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
 PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options) {
   const auto started = Clock::now();
   PathResult result = plan_once(scene, goal_q, options);
-  for (const PathOptions& retry : retry_options(options)) {
-    if (result.status != PathStatus::stuck) break;
-    PathResult again = plan_once(scene, goal_q, retry);
-    if (again.status != PathStatus::stuck) result = std::move(again);
+  if (options.method == PathMethod::pull_back) {
+    for (const PathOptions& retry : retry_options(options)) {
+      if (result.status != PathStatus::stuck) break;
+      PathResult again = plan_once(scene, goal_q, retry);
+      if (again.status != PathStatus::stuck) result = std::move(again);
+    }
+    // Stuck pulling back: the middle configurations may still reach this goal.
+    if (result.status == PathStatus::stuck && options.fallback_to_waypoints) {
+      PathOptions middle = options;
+      middle.method = PathMethod::waypoints;
+      PathResult again = plan_once(scene, goal_q, middle);
+      if (again.status == PathStatus::stuck) {
+        result.failure += "; then " + again.failure;
+      } else {
+        result = std::move(again);
+      }
+    }
   }
   result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   return result;

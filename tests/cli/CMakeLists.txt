@@ -79,6 +79,12 @@ foreach(stem paper12 paper14)
                    --scene ${PROJECT_SOURCE_DIR}/samples/${stem}.yaml)
   set_tests_properties(cli.plan_passes_rrcheck.${stem} PROPERTIES TIMEOUT 300)
 endforeach()
+# The middle configurations (`--method waypoints`) too.
+add_test(NAME cli.plan_passes_rrcheck.paper14_waypoints
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
+                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper14.yaml -- --method waypoints)
+set_tests_properties(cli.plan_passes_rrcheck.paper14_waypoints PROPERTIES TIMEOUT 300)
 # The desk must get a path too; its goal lies beside the books, so the path may cross no wall.
 add_test(NAME cli.plan_passes_rrcheck.desk
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py

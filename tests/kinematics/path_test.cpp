@@ -5,6 +5,7 @@
 #include "rrsim/export/path_files.hpp"
 #include "rrsim/import/result_files.hpp"
 #include "rrsim/import/scene_loader.hpp"
+#include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
 #include "rrsim/kinematics/scene_generator.hpp"
@@ -13,9 +14,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <variant>
 
 namespace rrsim {
@@ -67,6 +70,8 @@ void expect_valid_path(const char* name, PathMethod method) {
 
 TEST(PathPlanner, PullBackOnPaper12) { expect_valid_path("paper12", PathMethod::pull_back); }
 TEST(PathPlanner, PullBackOnPaper14) { expect_valid_path("paper14", PathMethod::pull_back); }
+TEST(PathPlanner, MiddleConfigurationsOnPaper12) { expect_valid_path("paper12", PathMethod::waypoints); }
+TEST(PathPlanner, MiddleConfigurationsOnPaper14) { expect_valid_path("paper14", PathMethod::waypoints); }
 
 // A few generated feasible scenes (fixed seeds; rrsim_bench_plan --generated runs 200): each
 // gets a path that the 1 mm samples confirm, and every wall it threads has its event.
@@ -160,6 +165,53 @@ TEST(MotionCertificate, FindsTheWallOnTheWayWithFewerSamples) {
   ASSERT_TRUE(free_dense.valid) << free_dense.problem;
   EXPECT_TRUE(free_certified.valid) << free_certified.problem;
   EXPECT_LT(free_certified.samples, free_dense.samples);
+}
+
+// Soundness: the certificate never proves a motion that dense sampling (0.2 mm) refutes, on
+// random motions about the reference solutions' neighbourhood of walls, holes and gaps.
+TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
+  int proven = 0, refuted = 0;
+  for (const char* name : {"paper12", "paper14", "six"}) {
+    const Scene scene = load_sample(name);
+    KinematicsWorkspace ws(scene.robot);
+    const IkResult goals = solve_ik(scene, {.all = true, .max_candidates = 4});
+    ASSERT_FALSE(goals.solutions.empty()) << name;
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    const ValidityOptions free{.require_goal = false, .require_passages = false};
+    auto compare = [&](const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, const std::string& what) {
+      const MotionCheck certified = certify_motion(scene, ws, qa, qb);
+      const MotionCheck dense = check_motion(scene, ws, qa, qb, {.max_move = 2e-4});
+      if (certified.valid) {
+        ++proven;
+        EXPECT_TRUE(dense.valid) << name << " " << what << ": proven, but dense sampling finds " << dense.problem;
+        EXPECT_GE(dense.min_clearance, scene.solver.margin - 1e-12) << name << " " << what;
+      } else {
+        ++refuted;
+      }
+    };
+    // From one goal solution to another: mostly through some wall.
+    for (std::size_t i = 0; i < goals.solutions.size(); ++i) {
+      for (std::size_t j = i + 1; j < goals.solutions.size(); ++j) {
+        compare(goals.solutions[i].q, goals.solutions[j].q, "solution " + std::to_string(i) + " to " + std::to_string(j));
+      }
+    }
+    for (int k = 0; k < 600; ++k) {
+      const Eigen::VectorXd& centre = goals.solutions[static_cast<std::size_t>(k) % goals.solutions.size()].q;
+      const double reach = k % 3 == 0 ? 0.01 : (k % 3 == 1 ? 0.04 : 0.1);  // radians: short motions to long ones
+      Eigen::VectorXd qa = centre, qb = centre;
+      for (Eigen::Index i = 0; i < qa.size(); ++i) {
+        qa[i] += 0.002 * noise(rng);
+        qb[i] += reach * noise(rng);
+      }
+      if (!check_configuration(scene, ws, qa, free).valid || !check_configuration(scene, ws, qb, free).valid) continue;
+      compare(qa, qb, "motion " + std::to_string(k));
+    }
+  }
+  // Both outcomes occur, so the comparison means something.
+  std::printf("certify_motion: %d motions proven, %d refuted\n", proven, refuted);
+  EXPECT_GT(proven, 30);
+  EXPECT_GT(refuted, 10);
 }
 
 TEST(PathTiming, TrapezoidAndTriangleMeetAtTheCornerDistance) {

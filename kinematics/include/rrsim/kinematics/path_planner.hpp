@@ -20,7 +20,10 @@
 ///   clear of every obstacle and of the other links, heavily weighted.
 ///   A step whose segment certify_motion() (motion_certificate.hpp) does not prove is halved. When the tool tip is back on the
 ///   base's side of the first wall, the arm connects to the start (below). Returned reversed.
-/// - Waypoints (the paper's method 1): the same connection from start to goal directly.
+/// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
+///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
+///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
+///   PathResult::method then says "waypoints".
 /// - Connection: a straight segment where certify_motion() proves it; else its midpoint (or, when
 ///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
 ///   bounded depth.
@@ -64,6 +67,7 @@ struct PathOptions {
   double contact_gap = 0.004;   ///< metres of clearance the one-sided contact rows keep while pulling back
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps
+  bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
   int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
