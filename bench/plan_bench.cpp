@@ -21,8 +21,9 @@
 // Generated scenes: plan_path(scene) (pull-back, default options) once on each of the feasible
 // scenes generate_feasible_scene(seed) gives for seeds 1..N (200; 50 with --quick), each with a
 // time budget (--generated-seconds, 20 s); a success is status found, which plan_path gives
-// only to a path that passes its own final motion check (every segment at 1 mm, the goal
-// configuration valid); a path that fails it is a failure. Success rate, median and 99th
+// only to a path that passes its own final motion proof (every segment by certify_motion, or
+// 1 mm samples against the meshes themselves; the goal configuration valid); a path that fails
+// it is a failure. Success rate, median and 99th
 // percentile of the time over all runs (failures at the time they took), and the failures
 // grouped by their reason (numbers masked as #).
 

@@ -52,7 +52,6 @@ void expect_valid_path(const Scene& scene, PathMethod method) {
   ASSERT_EQ(path.t.size(), path.waypoints.size());
   EXPECT_EQ(path.t.front(), 0.0);
   for (std::size_t k = 1; k < path.t.size(); ++k) EXPECT_GE(path.t[k], path.t[k - 1]);
-  if (method != PathMethod::pull_back) return;
   for (const NamedObstacle& o : scene.obstacles) {
     if (!std::holds_alternative<Wall>(o.shape)) continue;
     const bool passed = std::any_of(path.events.begin(), path.events.end(), [&](const PathEvent& e) {
