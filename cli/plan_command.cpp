@@ -23,8 +23,8 @@ struct PlanOptions {
   std::string render;
   PathMethod method = PathMethod::pull_back;
   double step = PathOptions{}.step;
-  double max_velocity = TimingLimits{}.max_velocity;
-  double max_acceleration = TimingLimits{}.max_acceleration;
+  double max_velocity = 0.0;      ///< rad/s for every joint; 0: the scene's solver.velocity (default 1 rad/s)
+  double max_acceleration = 0.0;  ///< rad/s^2 for every joint; 0: the scene's solver.acceleration (default 2)
   std::uint64_t seed = 1;
   double timeout = 0.0;  ///< seconds; 0: unlimited
 };
@@ -49,7 +49,15 @@ int run_plan(const PlanOptions& options) {
   plan.method = options.method;
   plan.step = options.step;
   plan.seed = options.seed;
-  plan.timing = {options.max_velocity, options.max_acceleration};
+  plan.timing = scene.solver.timing;
+  if (options.max_velocity > 0.0) {
+    plan.timing.max_velocity = options.max_velocity;
+    plan.timing.velocity.clear();
+  }
+  if (options.max_acceleration > 0.0) {
+    plan.timing.max_acceleration = options.max_acceleration;
+    plan.timing.acceleration.clear();
+  }
   plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
   plan.deadline = deadline_after(options.timeout);
   PathResult path;
@@ -90,10 +98,12 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--render", options->render, "write path_sheet.png and a video into this folder");
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
-  plan->add_option("--max-velocity", options->max_velocity, "rad/s per joint for the time stamps (default 1)")
+  plan->add_option("--max-velocity", options->max_velocity, "rad/s of every joint for the time stamps (default: the scene's solver.velocity in deg/s, "
+                   "else 1 rad/s)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--max-acceleration", options->max_acceleration,
-                   "rad/s^2 per joint for the time stamps (default 2; trapezoidal profile, stopping at each waypoint)")
+                   "rad/s^2 of every joint for the time stamps (default: the scene's solver.acceleration in "
+                   "deg/s^2, else 2 rad/s^2; trapezoidal profile, stopping at each waypoint)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);

@@ -300,10 +300,32 @@ std::vector<Passage> read_passages(const Field& field, const Scene& scene) {
   return passages;
 }
 
-SolverSettings read_solver(const Field& field) {
-  const Mapping solver(field, "a mapping {margin, tolerance: {position, orientation}}");
-  solver.allow_only({"margin", "tolerance"});
+// A joint speed limit in degrees per second (or per second squared): one number for every joint,
+// or one per joint. Returns radians; `common` gets the single number, `own` the list.
+void read_joint_rates(const Field& field, int dof, std::string_view unit, double& common, std::vector<double>& own) {
+  if (!field.node().IsSequence()) {
+    common = detail::positive(field, unit) * detail::kRadiansPerDegree;
+    return;
+  }
+  const std::vector<Field> items = field.items("a number, or one per joint");
+  if (static_cast<int>(items.size()) != dof) {
+    field.fail("expected one number or " + std::to_string(dof) + " (one per joint), found " +
+               std::to_string(items.size()));
+  }
+  own.clear();
+  for (const Field& item : items) own.push_back(detail::positive(item, unit) * detail::kRadiansPerDegree);
+}
+
+SolverSettings read_solver(const Field& field, int dof) {
+  const Mapping solver(field, "a mapping {margin, tolerance: {position, orientation}, velocity, acceleration}");
+  solver.allow_only({"margin", "tolerance", "velocity", "acceleration"});
   SolverSettings out;
+  if (const auto velocity = solver.find("velocity")) {
+    read_joint_rates(*velocity, dof, "deg/s", out.timing.max_velocity, out.timing.velocity);
+  }
+  if (const auto acceleration = solver.find("acceleration")) {
+    read_joint_rates(*acceleration, dof, "deg/s^2", out.timing.max_acceleration, out.timing.acceleration);
+  }
   if (const auto margin = solver.find("margin")) out.margin = detail::non_negative(*margin, "m");
   if (const auto tolerance_field = solver.find("tolerance")) {
     const Mapping tolerance(*tolerance_field, "a mapping {position: metres, orientation: radians}");
@@ -357,7 +379,7 @@ Scene parse_scene(std::string_view text, const fs::path& file) {
   }
   if (const auto goal = scene_map.find("goal")) scene.goal = read_goal(*goal);
   if (const auto start = scene_map.find("start")) scene.start = read_start(*start, scene.robot);
-  if (const auto solver = scene_map.find("solver")) scene.solver = read_solver(*solver);  // passages need the margin
+  if (const auto solver = scene_map.find("solver")) scene.solver = read_solver(*solver, scene.robot.dof());  // passages need the margin
   if (const auto passages = scene_map.find("passages")) scene.passages = read_passages(*passages, scene);
   return scene;
 }

@@ -341,7 +341,8 @@ start: {q: [0, 10, -20, 170, -170]}
 passages:
   - {obstacle: w1, link: 2}
   - {obstacle: w3, link: 4}
-solver: {margin: 0.001, tolerance: {position: 1e-5, orientation: 2e-5}}
+solver: {margin: 0.001, tolerance: {position: 1e-5, orientation: 2e-5}, velocity: [30, 30, 60, 90, 90],
+         acceleration: 180}
 )";
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -399,6 +400,12 @@ TEST(InlineScene, EveryFieldReads) {
   EXPECT_DOUBLE_EQ(scene.solver.margin, 0.001);
   EXPECT_DOUBLE_EQ(scene.solver.position_tolerance, 1e-5);
   EXPECT_DOUBLE_EQ(scene.solver.orientation_tolerance, 2e-5);
+  // Joint rates in degrees per second in the file, radians inside; one number means every joint.
+  ASSERT_EQ(scene.solver.timing.velocity.size(), 5u);
+  EXPECT_NEAR(scene.solver.timing.velocity[0], 30 * kDeg, kTight);
+  EXPECT_NEAR(scene.solver.timing.velocity[4], 90 * kDeg, kTight);
+  EXPECT_TRUE(scene.solver.timing.acceleration.empty());
+  EXPECT_NEAR(scene.solver.timing.max_acceleration, 180 * kDeg, kTight);
 }
 
 TEST(InlineScene, DefaultsAreRrchecks) {
@@ -509,7 +516,7 @@ std::vector<Broken> broken_scenes() {
       {"empty_text", "", "", 0, "empty"},
       {"only_comments", "# nothing here\n\n", "", 0, "empty"},
       {"top_level_list", "- format\n- robot\n", "", 1, "expected a mapping"},
-      {"two_documents", kGood + "---\nformat: rrsim-scene/1\n", "", line_of(kGood, "solver:") + 2,
+      {"two_documents", kGood + "---\nformat: rrsim-scene/1\n", "", line_of(kGood, "acceleration: 180") + 2,
        "expected one YAML document, found 2"},
       edit("syntax_error", "  radius: 0.02\n", "    radius: 0.02\n", "", "YAML syntax error"),
       edit("duplicate_key", "  radius: 0.02\n", "  radius: 0.02\n  radius: 0.03\n", "robot.radius",
@@ -647,6 +654,12 @@ std::vector<Broken> broken_scenes() {
       edit("negative_margin", "margin: 0.001", "margin: -0.001", "solver.margin",
            "expected a number >= 0 m, found -0.001"),
       edit("zero_tolerance", "position: 1e-5,", "position: 0,", "solver.tolerance.position", "expected a number > 0 m"),
+      edit("velocity_list_too_short", "velocity: [30, 30, 60, 90, 90]", "velocity: [30, 30, 60, 90]",
+           "solver.velocity", "expected one number or 5 (one per joint), found 4"),
+      edit("zero_joint_velocity", "velocity: [30, 30, 60, 90, 90]", "velocity: [30, 0, 60, 90, 90]",
+           "solver.velocity[1]", "expected a number > 0 deg/s, found 0"),
+      edit("negative_acceleration", "acceleration: 180", "acceleration: -180", "solver.acceleration",
+           "expected a number > 0 deg/s^2, found -180"),
       edit("unknown_solver_key", "solver: {margin: 0.001,", "solver: {margin: 0.001, velocity_limits: [1],",
            "solver.velocity_limits", "unknown field 'velocity_limits'"),
   };

@@ -232,6 +232,28 @@ TEST(PathTiming, TheLongestTravelSetsEachSegment) {
   EXPECT_THROW(time_parameterise(waypoints, {.max_velocity = 0.0}), std::invalid_argument);
 }
 
+TEST(PathTiming, EachLimitIsSetByItsSlowestJoint) {
+  // J1 travels 2 rad at 1 rad/s; J2 only 0.5 rad but at 0.1 rad/s: J2 sets the velocity. J1's
+  // acceleration limit (2 rad/s^2 over 2 rad) is tighter than J2's (10 over 0.5): J1 sets that.
+  TimingLimits limits;
+  limits.velocity = {1.0, 0.1};
+  limits.acceleration = {2.0, 10.0};
+  std::vector<Eigen::VectorXd> waypoints{Eigen::Vector2d(0, 0), Eigen::Vector2d(2, 0.5)};
+  const double velocity = std::min(1.0 / 2.0, 0.1 / 0.5), acceleration = std::min(2.0 / 2.0, 10.0 / 0.5);
+  const std::vector<double> t = time_parameterise(waypoints, limits);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_NEAR(t[1], trapezoid_duration(1.0, {.max_velocity = velocity, .max_acceleration = acceleration}), 1e-12);
+  // Neither joint exceeds its own limits: peak rate = travel * s' peak, with s' peak = velocity.
+  EXPECT_LE(0.5 * velocity, 0.1 + 1e-12);
+  // Without lists every joint has the common limits: the longest travel sets the time.
+  TimingLimits common;
+  EXPECT_NEAR(time_parameterise(waypoints, common)[1], trapezoid_duration(2.0, common), 1e-12);
+  limits.velocity = {1.0};
+  EXPECT_THROW(time_parameterise(waypoints, limits), std::invalid_argument);
+  limits.velocity = {1.0, -1.0};
+  EXPECT_THROW(time_parameterise(waypoints, limits), std::invalid_argument);
+}
+
 TEST(PathFiles, JsonReadsBackAndCsvHasOneRowPerWaypoint) {
   const Scene scene = load_sample("paper12");
   PathResult path;

@@ -1,10 +1,13 @@
 #pragma once
 /// @file
 /// Time stamps for a joint-space path under per-joint velocity and acceleration limits.
-/// Each segment is a trapezoidal (or, when short, triangular) velocity profile of the
-/// joint with the longest travel, the other joints scaled to it so that all start and stop
-/// together and the motion stays on the straight segment; the robot stops at each waypoint.
-/// For a travel D under limits v, a:  T = D / v + v / a when D >= v^2 / a, else T = 2 sqrt(D / a).
+/// Each segment q(t) = q_a + s(t) (q_b - q_a) follows one trapezoidal (or, when short,
+/// triangular) profile s: 0 -> 1, so that all joints start and stop together and the motion
+/// stays on the straight segment; the robot stops at each waypoint. Joint j, travelling D_j,
+/// needs s' <= v_j / D_j and s'' <= a_j / D_j, so s runs under V = min_j v_j / D_j and
+/// A = min_j a_j / D_j (the slowest joint for each limit; with equal limits, the joint with the
+/// longest travel). For a travel D under limits v, a:
+///   T = D / v + v / a when D >= v^2 / a, else T = 2 sqrt(D / a).
 
 #include <Eigen/Core>
 
@@ -14,15 +17,17 @@ namespace rrsim {
 
 /// Per-joint limits of the time parameterisation.
 struct TimingLimits {
-  double max_velocity = 1.0;      ///< rad/s, every joint
-  double max_acceleration = 2.0;  ///< rad/s^2, every joint
+  double max_velocity = 1.0;         ///< rad/s, every joint without its own
+  double max_acceleration = 2.0;     ///< rad/s^2, every joint without its own
+  std::vector<double> velocity;      ///< rad/s per joint (scene solver.velocity); empty: max_velocity
+  std::vector<double> acceleration;  ///< rad/s^2 per joint (scene solver.acceleration); empty: max_acceleration
 };
 
 /// Duration of a rest-to-rest trapezoidal move of `distance` radians, seconds.
 double trapezoid_duration(double distance, const TimingLimits& limits);
 
 /// t of every waypoint, t[0] = 0, non-decreasing. Throws std::invalid_argument for limits
-/// that are not positive and finite.
+/// that are not positive and finite, or per-joint lists whose length is not the waypoints' size.
 std::vector<double> time_parameterise(const std::vector<Eigen::VectorXd>& waypoints, const TimingLimits& limits = {});
 
 }  // namespace rrsim

@@ -6,6 +6,7 @@
 #include "rrsim/geometry/mesh_surface.hpp"
 #include "rrsim/geometry/obstacles.hpp"
 #include "rrsim/kinematics/chain.hpp"
+#include "rrsim/kinematics/path_timing.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -55,6 +56,7 @@ struct SolverSettings {
   double margin = 0.0;                  ///< required clearance, metres
   double position_tolerance = 1e-6;     ///< metres
   double orientation_tolerance = 1e-6;  ///< radians
+  TimingLimits timing;                  ///< of a planned path's time stamps (solver.velocity, solver.acceleration)
 };
 
 /// Everything a scene file says.
