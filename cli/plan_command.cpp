@@ -1,5 +1,6 @@
 #include "plan_command.hpp"
 
+#include "configuration_argument.hpp"
 #include "output_file.hpp"
 #include "timeout_option.hpp"
 
@@ -27,7 +28,21 @@ struct PlanOptions {
   double max_acceleration = 0.0;  ///< rad/s^2 for every joint; 0: the scene's solver.acceleration (default 2)
   std::uint64_t seed = 1;
   double timeout = 0.0;  ///< seconds; 0: unlimited
+  std::string hold_orientation;  ///< goal, start or R,P,Y in degrees; empty: none
 };
+
+/// The tool rotation `--hold-orientation` names: the goal's, the start's, or roll,pitch,yaw in degrees.
+Eigen::Matrix3d held_rotation(const Scene& scene, const std::string& choice) {
+  if (choice == "goal") {
+    if (!scene.goal->rotation) {
+      throw InputError(scene.source, 0, "goal.rpy", "--hold-orientation goal needs a goal with an orientation (rpy)");
+    }
+    return *scene.goal->rotation;
+  }
+  if (choice == "start") return tool_pose(scene.robot, *scene.start).linear();
+  // Otherwise roll,pitch,yaw in degrees (parse_degrees names the option when it is not that).
+  return rpy_to_rotation(parse_degrees(choice, 3, "--hold-orientation (goal, start or roll,pitch,yaw)"));
+}
 
 void render_path(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
   prepare_output_folder(dir, "--render");
@@ -60,6 +75,7 @@ int run_plan(const PlanOptions& options) {
   }
   plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
   plan.deadline = deadline_after(options.timeout);
+  if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
   PathResult path;
   try {
     path = plan_path(scene, plan);
@@ -105,6 +121,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "rad/s^2 of every joint for the time stamps (default: the scene's solver.acceleration in "
                    "deg/s^2, else 2 rad/s^2; trapezoidal profile, stopping at each waypoint)")
       ->check(CLI::PositiveNumber);
+  plan->add_option("--hold-orientation", options->hold_orientation,
+                   "the tool rotation the wrist holds along the path where the obstacles allow it: goal, start, "
+                   "or roll,pitch,yaw in degrees (default: none, the wrist moves as planned)");
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

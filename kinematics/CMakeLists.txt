@@ -20,6 +20,7 @@ rrsim_add_layer(kinematics
     src/path_validity.cpp
     src/motion_certificate.cpp
     src/path_timing.cpp
+    src/tool_orientation_hold.cpp
     src/path_planner.cpp
     src/middle_configurations.cpp
   PUBLIC_DEPENDS rrsim::geometry)

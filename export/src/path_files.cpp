@@ -30,6 +30,10 @@ std::string path_json(const Scene& scene, const PathResult& path) {
         {"tool_length", path.tool_length},
         {"duration", path.t.empty() ? 0.0 : path.t.back()},
         {"motion_samples", path.motion_samples}}}};
+  if (path.orientation_held >= 0) {
+    doc["stats"]["orientation_held"] = path.orientation_held;
+    doc["stats"]["orientation_inner"] = path.orientation_inner;
+  }
   if (!scene.meshes.empty()) {
     doc["mesh_clearance"] =
         std::isfinite(path.mesh_clearance) ? nlohmann::json(path.mesh_clearance) : nlohmann::json(nullptr);
@@ -66,6 +70,10 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   out << "  min clearance " << path.min_clearance << " m measured at " << path.motion_samples
       << " configurations; the motion between them is proven to keep the margin of " << scene.solver.margin << " m\n";
   if (!scene.meshes.empty()) out << "  min clearance to the meshes themselves " << path.mesh_clearance << " m\n";
+  if (path.orientation_held >= 0) {
+    out << "  tool orientation held at " << path.orientation_held << " of the " << path.orientation_inner
+        << " waypoints between the start and the goal (elsewhere the obstacles need the wrist)\n";
+  }
   out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
       << " s (trapezoidal per segment, stopping at each waypoint)\n";
   for (const PathEvent& e : path.events) out << "  @" << e.index << ": " << e.text << "\n";

@@ -5,6 +5,7 @@
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/middle_configurations.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
+#include "rrsim/kinematics/tool_orientation_hold.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -737,6 +738,13 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   } else if (found) {
     forward.front() = start;
     forward.back() = goal_q;
+    if (options.hold_orientation) {
+      OrientationHoldOptions hold_options;
+      hold_options.motion = options.motion;
+      const OrientationHold hold = hold_tool_orientation(scene, forward, *options.hold_orientation, hold_options);
+      result.orientation_held = hold.held_count;
+      result.orientation_inner = hold.inner_count;
+    }
     result.status = PathStatus::found;
     result.waypoints = std::move(forward);
     result.t = time_parameterise(result.waypoints, options.timing);

@@ -35,3 +35,7 @@ rrsim_add_test(pose_solver_tests
   SOURCES
     pose_solver_test.cpp
   LIBS rrsim::import)
+rrsim_add_test(tool_orientation_hold_tests
+  SOURCES
+    tool_orientation_hold_test.cpp
+  LIBS rrsim::import)

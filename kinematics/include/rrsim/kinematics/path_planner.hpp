@@ -24,6 +24,9 @@
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
 ///   PathResult::method then says "waypoints".
+/// - Held orientation (PathOptions::hold_orientation): after either method, the wrist turns the
+///   tool to the chosen rotation at every waypoint where the motion stays proven
+///   (tool_orientation_hold.hpp).
 /// - Connection: a straight segment where certify_motion() proves it; else its midpoint (or, when
 ///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
 ///   bounded depth.
@@ -36,6 +39,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,6 +76,9 @@ struct PathOptions {
   int max_checks = 400;         ///< segment checks the connection may spend
   int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
   std::uint64_t seed = 1;       ///< of those perturbations
+  /// The tool's rotation (R_WT) the wrist holds along the path where the obstacles allow it
+  /// (tool_orientation_hold.hpp); none: the wrist moves as planned.
+  std::optional<Eigen::Matrix3d> hold_orientation;
   MotionOptions motion;
   TimingLimits timing;
   std::function<void(const std::string&)> progress;  ///< called about once a second while planning
@@ -100,6 +107,8 @@ struct PathResult {
   double tool_length = 0.0;               ///< length of the tool tip's path, metres
   double plan_us = 0.0;                   ///< wall time of planning (IK of the goal included)
   int motion_samples = 0;                 ///< configurations measured on the final segments (certify_motion)
+  int orientation_held = -1;              ///< waypoints with the held tool rotation (-1: none was asked for)
+  int orientation_inner = 0;              ///< waypoints between the start and the goal
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
 

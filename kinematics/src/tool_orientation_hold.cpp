@@ -1,0 +1,84 @@
+#include "rrsim/kinematics/tool_orientation_hold.hpp"
+
+#include "rrsim/kinematics/analytic/position_orientation.hpp"
+#include "rrsim/kinematics/motion_certificate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace rrsim {
+namespace {
+
+/// The angle equal to `angle` modulo 2 pi that is nearest to `near` within `limit`, if any.
+std::optional<double> nearest_equivalent(double angle, double near, const JointLimit& limit) {
+  const double turn = 2.0 * M_PI;
+  const double base = angle + turn * std::round((near - angle) / turn);
+  std::optional<double> best;
+  for (const double candidate : {base, base - turn, base + turn}) {
+    if (candidate < limit.lower || candidate > limit.upper) continue;
+    if (!best || std::abs(candidate - near) < std::abs(*best - near)) best = candidate;
+  }
+  return best;
+}
+
+/// The wrist settings of `q` that give the tool `rotation`, within the limits, nearest to
+/// `previous`'s wrist first.
+std::vector<Eigen::VectorXd> oriented_candidates(const Chain& chain, KinematicsWorkspace& ws, const Eigen::VectorXd& q,
+                                                 const Eigen::VectorXd& previous, const Eigen::Matrix3d& rotation) {
+  const int first = chain.dof() - 3;
+  forward_kinematics(chain, ws, q);
+  std::vector<Eigen::VectorXd> candidates;
+  for (const analytic::WristSolution& branch : analytic::wrist_orientation(ws, first, rotation)) {
+    Eigen::VectorXd candidate = q;
+    bool within = true;
+    for (int i = 0; i < 3 && within; ++i) {
+      const int joint = first + i;
+      const std::optional<double> angle = nearest_equivalent(q[joint] + branch.delta[static_cast<std::size_t>(i)],
+                                                             previous[joint], chain.limits[static_cast<std::size_t>(joint)]);
+      within = angle.has_value();
+      if (within) candidate[joint] = *angle;
+    }
+    if (within) candidates.push_back(std::move(candidate));
+  }
+  const auto wrist_distance = [&](const Eigen::VectorXd& c) { return (c.tail<3>() - previous.tail<3>()).norm(); };
+  std::sort(candidates.begin(), candidates.end(),
+            [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return wrist_distance(a) < wrist_distance(b); });
+  return candidates;
+}
+
+}  // namespace
+
+OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::VectorXd>& waypoints,
+                                      const Eigen::Matrix3d& rotation, const OrientationHoldOptions& options) {
+  const MotionOptions& motion = options.motion;
+  OrientationHold hold;
+  hold.held.assign(waypoints.size(), false);
+  if (waypoints.size() < 3) return hold;
+  hold.inner_count = static_cast<int>(waypoints.size()) - 2;
+  const Chain& chain = scene.robot;
+  if (chain.dof() < 4) return hold;
+  KinematicsWorkspace ws(chain);
+  const auto clearance = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const MotionCheck check = certify_motion(scene, ws, a, b, motion);
+    return check.valid ? check.min_clearance : -std::numeric_limits<double>::infinity();
+  };
+  for (std::size_t k = 1; k + 1 < waypoints.size(); ++k) {
+    // The change may not bring the robot closer to the obstacles than the planned motion, or
+    // than keep_clearance when that is less.
+    const double planned = std::min(clearance(waypoints[k - 1], waypoints[k]), clearance(waypoints[k], waypoints[k + 1]));
+    const double floor = std::min(planned, options.keep_clearance);
+    for (const Eigen::VectorXd& candidate : oriented_candidates(chain, ws, waypoints[k], waypoints[k - 1], rotation)) {
+      if (!(clearance(waypoints[k - 1], candidate) >= floor)) continue;
+      if (!(clearance(candidate, waypoints[k + 1]) >= floor)) continue;
+      waypoints[k] = candidate;
+      hold.held[k] = true;
+      ++hold.held_count;
+      break;
+    }
+  }
+  return hold;
+}
+
+}  // namespace rrsim
