@@ -3,7 +3,7 @@
 // table, the OMPL table, the speed-ups and the issue's targets with PASS / MISS.
 //
 //   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--generated N] [--generated-seconds S]
-//                    [--no-samples] [--quick]
+//                    [--no-samples] [--quick] [--profile SCENE [--count N]]
 //
 // rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
 // (5; 3 with --quick; no further runs once 5 s are spent), wall clock (std::chrono::steady_clock) around the whole call (IK of
@@ -26,6 +26,11 @@
 // it is a failure. Success rate, median and 99th
 // percentile of the time over all runs (failures at the time they took), and the failures
 // grouped by their reason (numbers masked as #).
+// --profile SCENE (paper12, paper14, six, desk) plans that sample scene with the pull-back --count
+// times (default 20) and prints the median time, waypoints and clearance; nothing else runs.
+// For instruction counts, under callgrind:
+//   valgrind --tool=callgrind --toggle-collect='rrsim::plan_path*' rrsim_bench_plan --profile paper14
+// (only plan_path's instructions are counted, goal IK and final proof included; divide by the count).
 
 #include <CLI/CLI.hpp>
 
@@ -71,6 +76,8 @@ struct Options {
   double generated_seconds = 20.0;
   bool samples = true;
   bool quick = false;
+  std::string profile;  ///< a sample scene: only its pull-back loop, for profiling
+  int count = 20;       ///< plans of the profile loop
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -87,6 +94,9 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   bool no_samples = false;
   app.add_flag("--no-samples", no_samples, "skip the sample scenes and OMPL (only the generated scenes)");
   app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats, 50 generated scenes");
+  app.add_option("--profile", o.profile, "only plan this sample scene (pull-back) --count times, for profiling")
+      ->check(CLI::IsMember({"paper12", "paper14", "six", "desk"}));
+  app.add_option("--count", o.count, "plans of --profile (default 20)")->check(CLI::PositiveNumber);
   app.parse(argc, argv);
   o.samples = !no_samples;
   if (o.quick && generated->count() == 0) o.generated = 50;
@@ -314,6 +324,24 @@ GeneratedNumbers run_generated(const Options& opt) {
   return numbers;
 }
 
+/// The --profile loop: plans one sample scene `count` times; 0 when every plan found a path.
+int run_profile(const Options& opt) {
+  const rrsim::Scene scene = load_sample(opt.profile);
+  std::vector<double> ms;
+  rrsim::PathResult result;
+  int found = 0;
+  for (int r = 0; r < opt.count; ++r) {
+    const auto started = Clock::now();
+    result = rrsim::plan_path(scene);
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - started).count());
+    if (result.status == rrsim::PathStatus::found) ++found;
+  }
+  std::printf("%s pull-back: %d of %d found, median %.2f ms, %zu waypoints, min clearance %.2f mm, %d motion samples%s%s\n",
+              opt.profile.c_str(), found, opt.count, median(ms), result.waypoints.size(), result.min_clearance * 1e3,
+              result.motion_samples, result.failure.empty() ? "" : ": ", result.failure.c_str());
+  return found == opt.count ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -324,6 +352,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  if (!opt.profile.empty()) return run_profile(opt);
   std::printf("rrsim path-planning benchmark (issue 4)%s: rrsim %d runs per planner (median), OMPL seeds 1..%d, "
               "%.3g s per run\nload average at start: %s\n",
               opt.quick ? " --quick" : "", opt.repeats, opt.seeds, opt.ompl_seconds, load_average().c_str());

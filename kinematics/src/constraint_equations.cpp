@@ -116,6 +116,13 @@ Segment link_segment(const KinematicsWorkspace& ws, int link) { return {ws.point
 
 double contact_residual(const ContactEquations& c, const KinematicsWorkspace& ws) {
   const Segment link = link_segment(ws, c.link);
+  // A wall's distance is a branch-and-bound search; whether the link keeps clear of the limit
+  // (with 1e-9 m to spare over the searches' tolerances) is settled sooner, and then the residual
+  // below is 0 exactly as the distance would make it.
+  constexpr double kSpare = 1e-9;
+  if (c.obstacle && std::holds_alternative<Wall>(*c.obstacle) && keeps_distance(link, *c.obstacle, c.distance + kSpare)) {
+    return 0.0;
+  }
   const double d = c.obstacle ? signed_distance(link, *c.obstacle).distance
                               : segment_segment_distance(link, link_segment(ws, c.other_link)).distance;
   // One-sided: a contact only pushes while the link is nearer than its limit, so a contact that is

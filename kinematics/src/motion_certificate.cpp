@@ -79,18 +79,22 @@ MotionCheck certify_motion(const Scene& scene, KinematicsWorkspace& ws, const Ei
   auto segment = [&](int link) { return Segment{ws.points[static_cast<std::size_t>(link)], ws.points[static_cast<std::size_t>(link) + 1]}; };
   Eigen::VectorXd q(qa.size());
   double t = 0.0;
+  double next_due = 0.0;  // the least due of every pair, found while they are measured
   bool first = true;
   while (true) {
     if (!first) {
-      t = kInf;
-      for (const Pair& p : pairs) t = std::min(t, p.due);
+      t = next_due;
       if (t >= 1.0) return result;  // every pair is proven up to the end, which was checked in full
     }
+    next_due = kInf;
     q = qa + t * (qb - qa);
     forward_kinematics(chain, ws, q);
     if (!first) ++result.samples;
     for (Pair& p : pairs) {
-      if (p.due > t) continue;
+      if (p.due > t) {
+        next_due = std::min(next_due, p.due);
+        continue;
+      }
       double clearance = 0.0, bound = 0.0;
       if (p.second < 0) {
         clearance = signed_distance(segment(p.first), scene.obstacles[p.obstacle].shape).distance - chain.radius;
@@ -114,6 +118,7 @@ MotionCheck certify_motion(const Scene& scene, KinematicsWorkspace& ws, const Ei
         return result;
       }
       p.due = p.rate > 0.0 ? t + budget / p.rate : kInf;
+      next_due = std::min(next_due, p.due);
     }
     first = false;
   }

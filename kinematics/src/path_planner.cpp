@@ -6,6 +6,10 @@
 #include "rrsim/kinematics/middle_configurations.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 
+#include "dense_cholesky.hpp"
+#include "normal_equations.hpp"
+#include "segment_proofs.hpp"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -113,7 +117,7 @@ class Planner {
       return false;
     }
     --checks_left_;
-    const MotionCheck check = certify_motion(scene_, ws_, qa, qb, search_motion_);
+    const MotionCheck check = proofs_.certify(scene_, ws_, qb, qa, search_motion_);  // as the final path runs it
     if (check.valid) {
       out.push_back(qb);
       return true;
@@ -224,7 +228,7 @@ class Planner {
         why << "the body lags " << lag << " m behind its own track in " << scene_.obstacles[lag_obstacle_].name;
         check.problem = why.str();
       } else {
-        check = certify_motion(scene_, ws_, q, next, search_motion_);
+        check = proofs_.certify(scene_, ws_, next, q, search_motion_);  // as the final path runs it
       }
       if (check.valid) {
         out.push_back(next);
@@ -253,7 +257,7 @@ class Planner {
     while (true) {
       report("straightening towards the start, " + std::to_string(out.size()) + " waypoints");
       if (out_of_time()) return false;
-      if (certify_motion(scene_, ws_, q, target, search_motion_).valid) {
+      if (proofs_.certify(scene_, ws_, target, q, search_motion_).valid) {
         out.push_back(target);
         return true;
       }
@@ -262,7 +266,7 @@ class Planner {
       const Eigen::VectorXd aim = from + a * (target - from);
       Eigen::VectorXd next = q;
       track(none, no_body, 0.0, aim, 0.0, next, 1.0, 0.0);
-      if (certify_motion(scene_, ws_, q, next, search_motion_).valid) {
+      if (proofs_.certify(scene_, ws_, next, q, search_motion_).valid) {
         out.push_back(next);
         q = next;
         alpha = a;
@@ -279,6 +283,8 @@ class Planner {
   bool expired() const { return expired_; }
   std::string phase() const { return phase_; }
   std::string last_problem() const { return last_problem_; }
+  /// The valid motion proofs of the search, each in the direction of the final path.
+  const detail::SegmentProofs& proofs() const { return proofs_; }
 
   bool valid(const Eigen::VectorXd& q) {
     return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false}).valid;
@@ -375,8 +381,7 @@ class Planner {
       for (int j = 0; j < b.link; ++j) {
         jacobian_.col(j) = ws_.joint_axes[static_cast<std::size_t>(j)].cross(p - ws_.points[static_cast<std::size_t>(j) + 1]);
       }
-      H.noalias() += w * jacobian_.transpose() * jacobian_;
-      g.noalias() += w * jacobian_.transpose() * r;
+      detail::add_normal_terms(H, g, jacobian_, r, w, b.link);
     }
     for (const WallCrossing& c : crossings_) {
       for (const double delta : window(c)) {
@@ -386,9 +391,8 @@ class Planner {
         f += w * r.squaredNorm();
         if (!derivatives) continue;
         point_jacobian(window_link_, window_point_);
-        jacobian_ = c.weighting * jacobian_;
-        H.noalias() += w * jacobian_.transpose() * jacobian_;
-        g.noalias() += w * jacobian_.transpose() * r;
+        for (int j = 0; j < window_link_; ++j) jacobian_.col(j) = Vec3(c.weighting * jacobian_.col(j));
+        detail::add_normal_terms(H, g, jacobian_, r, w, window_link_);
       }
     }
     if (near_.rows() > 0) {
@@ -397,10 +401,10 @@ class Planner {
       f += wc * contact_residual_.squaredNorm();
       if (derivatives && contact_residual_.minCoeff() < 0.0) {
         evaluate_jacobian(near_, chain, ws_, contact_jacobian_);
-        H.noalias() += wc * contact_jacobian_.transpose() * contact_jacobian_;
-        g.noalias() += wc * contact_jacobian_.transpose() * contact_residual_;
+        detail::add_normal_terms(H, g, contact_jacobian_, contact_residual_, wc, contact_jacobian_.cols());
       }
     }
+    if (derivatives) detail::mirror_upper(H);
     return f;
   }
 
@@ -480,6 +484,20 @@ class Planner {
     contact_jacobian_.resize(near_.rows(), scene_.robot.dof());
   }
 
+  /// -A^-1 b for the symmetric positive definite A of track() (destroyed): Cholesky as plain loops
+  /// (dense_cholesky.hpp), Eigen's LDLT only should round-off leave A not positive definite.
+  static Eigen::VectorXd solve_damped(Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+    Eigen::VectorXd x = b;
+    const Eigen::VectorXd diagonal = A.diagonal();
+    if (detail::cholesky_factor(A)) {
+      detail::cholesky_solve(A, x);
+      return -x;
+    }
+    // The factor overwrote the diagonal and the upper triangle; LDLT reads the lower one.
+    A.diagonal() = diagonal;
+    return -A.ldlt().solve(b);
+  }
+
   /// Levenberg-Marquardt on the body-following least squares at retraction d, from q.
   void track(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
              double d, Eigen::VectorXd& q, double start_pull, double previous_pull) {
@@ -506,7 +524,7 @@ class Planner {
           b[j] = 0.0;
         }
       }
-      Eigen::VectorXd dq = -A.ldlt().solve(b);
+      Eigen::VectorXd dq = solve_damped(A, b);
       const double largest = dq.cwiseAbs().maxCoeff();
       if (largest > 0.2) dq *= 0.2 / largest;
       Eigen::VectorXd trial = q + dq;
@@ -553,6 +571,7 @@ class Planner {
   const PathOptions& options_;
   // The search lets a mesh's conservative primitives stand for it; measure() checks the mesh too.
   MotionOptions search_motion_;
+  detail::SegmentProofs proofs_;
   KinematicsWorkspace ws_;
   std::mt19937_64 rng_;
   Clock::time_point started_, last_report_;
@@ -582,7 +601,9 @@ class Planner {
 
 /// Measures the final path with the motion check of every segment; returns the first problem
 /// (empty when every segment and the goal configuration are valid: the path's claim holds).
-std::string measure(const Scene& scene, PathResult& result, const MotionOptions& motion) {
+/// A segment whose very check the search already made (segment_proofs.hpp) takes that proof.
+std::string measure(const Scene& scene, PathResult& result, const MotionOptions& motion,
+                    const detail::SegmentProofs& proofs) {
   KinematicsWorkspace ws(scene.robot);
   std::string problem;
   const ValidityReport goal = check_configuration(scene, ws, result.waypoints.back());
@@ -595,7 +616,8 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
   for (std::size_t k = 0; k + 1 < result.waypoints.size(); ++k) {
     const Eigen::VectorXd& a = result.waypoints[k];
     const Eigen::VectorXd& b = result.waypoints[k + 1];
-    const MotionCheck check = certify_motion(scene, ws, a, b, motion);
+    const MotionCheck* proven = proofs.find(scene, a, b, motion);
+    const MotionCheck check = proven ? *proven : certify_motion(scene, ws, a, b, motion);
     if (!check.valid && problem.empty()) problem = "segment " + std::to_string(k) + " fails: " + check.problem;
     result.min_clearance = std::min(result.min_clearance, check.min_clearance);
     result.mesh_clearance = std::min(result.mesh_clearance, check.mesh_clearance);
@@ -629,6 +651,63 @@ int threading_link(const Wall& wall, const KinematicsWorkspace& ws) {
   return -1;
 }
 
+namespace {
+
+/// threading_link() from side[i], point i's signed distance to the wall's mid-plane (as it computes it).
+int threading_link(const Wall& wall, const KinematicsWorkspace& ws, const std::vector<double>& side) {
+  for (std::size_t i = 0; i + 1 < ws.points.size(); ++i) {
+    const double sa = side[i], sb = side[i + 1];
+    if ((sa < 0.0) == (sb < 0.0)) continue;
+    if (inside_extent(wall, ws.points[i] + (sa / (sa - sb)) * (ws.points[i + 1] - ws.points[i]))) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+/// Into sides[o]: each point's signed distance to wall o's mid-plane (other obstacles: none).
+void wall_sides(const Scene& scene, const KinematicsWorkspace& ws, std::vector<std::vector<double>>& sides) {
+  for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+    const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
+    if (!wall) continue;
+    sides[o].resize(ws.points.size());
+    for (std::size_t i = 0; i < ws.points.size(); ++i) sides[o][i] = wall->normal.dot(ws.points[i] - wall->center);
+  }
+}
+
+/// Whether path_events() can find no event at any sample while every robot point stays within
+/// `move` of where it is in ws (sides: wall_sides() of ws; threading: the threading links so far):
+/// no point is within `move` of a wall's mid-plane (so none changes sides, and the links crossing
+/// it stay the same), and the point where each of them crosses it stays on its side of the wall's
+/// extent. For a link a -> b crossing at a + f (b - a), f = |sa| / (|sa| + |sb|), the points moving
+/// at most m change f by at most m / (|sa| + |sb| - 2 m), so the crossing moves at most
+/// 3 m + |b - a| m / (|sa| + |sb| - 2 m). Then the threading links stay as they are in ws.
+bool no_event_within(const Scene& scene, const KinematicsWorkspace& ws, const std::vector<std::vector<double>>& sides,
+                     const std::vector<int>& threading, double move) {
+  constexpr double kSlack = 1e-9;  // metres, far above the rounding of the samples and the sides
+  const double m = move + kSlack;
+  for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+    const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
+    if (!wall) continue;
+    const std::vector<double>& side = sides[o];
+    if (threading_link(*wall, ws, side) != threading[o]) return false;
+    for (const double s : side) {
+      if (!(std::abs(s) > m)) return false;
+    }
+    for (std::size_t i = 0; i + 1 < ws.points.size(); ++i) {
+      const double sa = side[i], sb = side[i + 1];
+      if ((sa < 0.0) == (sb < 0.0)) continue;
+      const Vec3 ab = ws.points[i + 1] - ws.points[i];
+      const Vec3 c = wall_coordinates(*wall, ws.points[i] + (sa / (sa - sb)) * ab);
+      const double shift = 3.0 * m + m * ab.norm() / (std::abs(sa) + std::abs(sb) - 2.0 * m) + kSlack;
+      const double dx = wall->size.x() / 2 - std::abs(c.x()), dy = wall->size.y() / 2 - std::abs(c.y());
+      const bool inside = dx >= 0.0 && dy >= 0.0;
+      if (inside ? (dx <= shift || dy <= shift) : (dx >= -shift && dy >= -shift)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::VectorXd>& waypoints) {
   std::vector<PathEvent> events;
   const Chain& chain = scene.robot;
@@ -645,13 +724,32 @@ std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::
       if (const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape)) threading[o] = threading_link(*wall, before);
     }
   }
+  // The points' sides of each wall at the samples before and after, computed once per sample.
+  std::vector<std::vector<double>> sides_before(scene.obstacles.size()), sides_after(scene.obstacles.size());
+  Eigen::VectorXd q(chain.dof());
   for (std::size_t k = 1; k < waypoints.size(); ++k) {
     const Eigen::VectorXd& qa = waypoints[k - 1];
     const Eigen::VectorXd& qb = waypoints[k];
     const int steps = std::max(1, static_cast<int>(std::ceil(motion_bound(levers, qa, qb) / kSampleMove)));
     forward_kinematics(chain, before, qa);
-    for (int step = 1; step <= steps; ++step) {
-      forward_kinematics(chain, after, qa + (static_cast<double>(step) / steps) * (qb - qa));
+    wall_sides(scene, before, sides_before);
+    const double step_move = motion_bound(levers, qa, qb) / steps;
+    int step = 0;
+    while (step < steps) {
+      // A run of samples that provably finds nothing (no_event_within()) is skipped to its end.
+      int run = steps - step;
+      while (run > 1 && !no_event_within(scene, before, sides_before, threading, run * step_move)) run /= 2;
+      if (run > 1) {
+        step += run;
+        q.noalias() = qa + (static_cast<double>(step) / steps) * (qb - qa);
+        forward_kinematics(chain, before, q);
+        wall_sides(scene, before, sides_before);
+        continue;
+      }
+      ++step;
+      q.noalias() = qa + (static_cast<double>(step) / steps) * (qb - qa);
+      forward_kinematics(chain, after, q);
+      wall_sides(scene, after, sides_after);
       for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
         const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
         if (!wall) continue;
@@ -660,7 +758,7 @@ std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::
         for (int i = 2; i <= n + 1; ++i) {
           const Vec3& a = before.points[static_cast<std::size_t>(i)];
           const Vec3& b = after.points[static_cast<std::size_t>(i)];
-          const double sa = wall->normal.dot(a - wall->center), sb = wall->normal.dot(b - wall->center);
+          const double sa = sides_before[o][static_cast<std::size_t>(i)], sb = sides_after[o][static_cast<std::size_t>(i)];
           if ((sa < 0.0) == (sb < 0.0)) continue;
           if (!inside_extent(*wall, a + (sa / (sa - sb)) * (b - a))) continue;
           joint_crossed = true;
@@ -668,7 +766,7 @@ std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::
         }
         // A link can also slide into or out of an opening across the wall's edge (a gap is open
         // at its ends): the threading link changes with no joint passing through.
-        const int now = threading_link(*wall, after);
+        const int now = threading_link(*wall, after, sides_after[o]);
         if (now != threading[o] && !joint_crossed) {
           events.push_back({k, now >= 0 ? "L" + std::to_string(now) + " entered " + name + " across its edge"
                                         : "L" + std::to_string(threading[o]) + " left " + name + " across its edge"});
@@ -676,6 +774,7 @@ std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::
         threading[o] = now;
       }
       std::swap(before, after);
+      std::swap(sides_before, sides_after);
     }
   }
   return events;
@@ -742,7 +841,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     result.t = time_parameterise(result.waypoints, options.timing);
     result.events = path_events(scene, result.waypoints);
     // Every path handed out has passed the exact validity test end to end, whatever built it.
-    const std::string problem = measure(scene, result, options.motion);
+    const std::string problem = measure(scene, result, options.motion, planner.proofs());
     if (!problem.empty()) {
       result.status = PathStatus::stuck;
       result.failure = "the planned path fails its own validity test: " + problem;

@@ -83,6 +83,128 @@ TEST(PathPlanner, PullBackOnGeneratedScenes) {
   }
 }
 
+// The final proof may take a segment's proof from the search (the very same certify_motion call):
+// what it reports must be what certify_motion of every segment, made afresh, reports.
+TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
+  for (const char* name : {"paper12", "paper14"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_sample(name);
+    const PathResult path = plan_path(scene);
+    ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+    KinematicsWorkspace ws(scene.robot);
+    double min_clearance = std::numeric_limits<double>::infinity();
+    int samples = 0;
+    for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+      const MotionCheck check = certify_motion(scene, ws, path.waypoints[k], path.waypoints[k + 1]);
+      EXPECT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
+      min_clearance = std::min(min_clearance, check.min_clearance);
+      samples += check.samples;
+    }
+    EXPECT_EQ(path.min_clearance, min_clearance);
+    EXPECT_EQ(path.motion_samples, samples);
+  }
+}
+
+// path_events() as it was before it skipped samples: every sample of 5 mm examined.
+bool inside_wall_extent(const Wall& wall, const Vec3& p) {
+  const Vec3 c = wall_coordinates(wall, p);
+  return std::abs(c.x()) <= wall.size.x() / 2 && std::abs(c.y()) <= wall.size.y() / 2;
+}
+
+int first_threading_link(const Wall& wall, const KinematicsWorkspace& ws) {
+  for (std::size_t i = 0; i + 1 < ws.points.size(); ++i) {
+    const double sa = wall.normal.dot(ws.points[i] - wall.center), sb = wall.normal.dot(ws.points[i + 1] - wall.center);
+    if ((sa < 0.0) == (sb < 0.0)) continue;
+    if (inside_wall_extent(wall, ws.points[i] + (sa / (sa - sb)) * (ws.points[i + 1] - ws.points[i]))) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<PathEvent> every_sample_events(const Scene& scene, const std::vector<Eigen::VectorXd>& waypoints) {
+  std::vector<PathEvent> events;
+  const Chain& chain = scene.robot;
+  const int n = chain.dof();
+  const std::vector<double> levers = motion_levers(chain);
+  KinematicsWorkspace before(chain), after(chain);
+  std::vector<int> threading(scene.obstacles.size(), -1);
+  forward_kinematics(chain, before, waypoints.front());
+  for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+    if (const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape)) threading[o] = first_threading_link(*wall, before);
+  }
+  for (std::size_t k = 1; k < waypoints.size(); ++k) {
+    const Eigen::VectorXd& qa = waypoints[k - 1];
+    const Eigen::VectorXd& qb = waypoints[k];
+    const int steps = std::max(1, static_cast<int>(std::ceil(motion_bound(levers, qa, qb) / 5e-3)));
+    forward_kinematics(chain, before, qa);
+    for (int step = 1; step <= steps; ++step) {
+      forward_kinematics(chain, after, qa + (static_cast<double>(step) / steps) * (qb - qa));
+      for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+        const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
+        if (!wall) continue;
+        const std::string& name = scene.obstacles[o].name;
+        bool joint_crossed = false;
+        for (int i = 2; i <= n + 1; ++i) {
+          const Vec3& a = before.points[static_cast<std::size_t>(i)];
+          const Vec3& b = after.points[static_cast<std::size_t>(i)];
+          const double sa = wall->normal.dot(a - wall->center), sb = wall->normal.dot(b - wall->center);
+          if ((sa < 0.0) == (sb < 0.0)) continue;
+          if (!inside_wall_extent(*wall, a + (sa / (sa - sb)) * (b - a))) continue;
+          joint_crossed = true;
+          events.push_back({k, (i == n + 1 ? std::string("tool") : "J" + std::to_string(i)) + " passed through " + name});
+        }
+        const int now = first_threading_link(*wall, after);
+        if (now != threading[o] && !joint_crossed) {
+          events.push_back({k, now >= 0 ? "L" + std::to_string(now) + " entered " + name + " across its edge"
+                                        : "L" + std::to_string(threading[o]) + " left " + name + " across its edge"});
+        }
+        threading[o] = now;
+      }
+      std::swap(before, after);
+    }
+  }
+  return events;
+}
+
+void expect_events_of_every_sample(const Scene& scene, const std::vector<Eigen::VectorXd>& waypoints) {
+  const std::vector<PathEvent> fast = path_events(scene, waypoints);
+  const std::vector<PathEvent> slow = every_sample_events(scene, waypoints);
+  ASSERT_EQ(fast.size(), slow.size());
+  for (std::size_t k = 0; k < fast.size(); ++k) {
+    EXPECT_EQ(fast[k].index, slow[k].index) << k;
+    EXPECT_EQ(fast[k].text, slow[k].text) << k;
+  }
+}
+
+// path_events() skips runs of samples that provably find nothing: it must find what examining
+// every sample finds, on planned paths and on long random motions (which also slide links into
+// and out of openings across the walls' edges).
+TEST(PathEvents, FindWhatEverySampleFinds) {
+  for (const char* name : {"paper12", "paper14"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_sample(name);
+    const PathResult path = plan_path(scene);
+    ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+    EXPECT_FALSE(path.events.empty());
+    expect_events_of_every_sample(scene, path.waypoints);
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-1.5, 1.5);
+  int edge_events = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    SCOPED_TRACE(seed);
+    const Scene scene = generate_feasible_scene(seed).scene;
+    std::vector<Eigen::VectorXd> waypoints;
+    for (int k = 0; k < 6; ++k) {
+      Eigen::VectorXd q(scene.robot.dof());
+      for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = angle(rng);
+      waypoints.push_back(q);
+    }
+    expect_events_of_every_sample(scene, waypoints);
+    for (const PathEvent& e : path_events(scene, waypoints)) edge_events += e.text.ends_with("across its edge");
+  }
+  EXPECT_GT(edge_events, 0);
+}
+
 TEST(PathPlanner, NoStartIsBadInput) {
   Scene scene = load_sample("paper12");
   scene.start.reset();
