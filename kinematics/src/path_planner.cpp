@@ -673,6 +673,20 @@ void wall_sides(const Scene& scene, const KinematicsWorkspace& ws, std::vector<s
   }
 }
 
+/// The least distance of a point from a wall's mid-plane (sides: wall_sides()); +inf without walls,
+/// NaN when a side is.
+double nearest_plane(const Scene& scene, const std::vector<std::vector<double>>& sides) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
+    if (!std::holds_alternative<Wall>(scene.obstacles[o].shape)) continue;
+    for (const double s : sides[o]) {
+      if (std::isnan(s)) return s;
+      nearest = std::min(nearest, std::abs(s));
+    }
+  }
+  return nearest;
+}
+
 /// Whether path_events() can find no event at any sample while every robot point stays within
 /// `move` of where it is in ws (sides: wall_sides() of ws; threading: the threading links so far):
 /// no point is within `move` of a wall's mid-plane (so none changes sides, and the links crossing
@@ -684,14 +698,11 @@ bool no_event_within(const Scene& scene, const KinematicsWorkspace& ws, const st
                      const std::vector<int>& threading, double move) {
   constexpr double kSlack = 1e-9;  // metres, far above the rounding of the samples and the sides
   const double m = move + kSlack;
+  if (!(nearest_plane(scene, sides) > m)) return false;
   for (std::size_t o = 0; o < scene.obstacles.size(); ++o) {
     const Wall* wall = std::get_if<Wall>(&scene.obstacles[o].shape);
     if (!wall) continue;
     const std::vector<double>& side = sides[o];
-    if (threading_link(*wall, ws, side) != threading[o]) return false;
-    for (const double s : side) {
-      if (!(std::abs(s) > m)) return false;
-    }
     for (std::size_t i = 0; i + 1 < ws.points.size(); ++i) {
       const double sa = side[i], sb = side[i + 1];
       if ((sa < 0.0) == (sb < 0.0)) continue;
@@ -702,6 +713,7 @@ bool no_event_within(const Scene& scene, const KinematicsWorkspace& ws, const st
       const bool inside = dx >= 0.0 && dy >= 0.0;
       if (inside ? (dx <= shift || dy <= shift) : (dx >= -shift && dy >= -shift)) return false;
     }
+    if (threading_link(*wall, ws, side) != threading[o]) return false;
   }
   return true;
 }
@@ -738,6 +750,8 @@ std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::
     while (step < steps) {
       // A run of samples that provably finds nothing (no_event_within()) is skipped to its end.
       int run = steps - step;
+      const double clear = nearest_plane(scene, sides_before);
+      if (step_move > 0.0 && clear / step_move < run) run = static_cast<int>(clear / step_move);
       while (run > 1 && !no_event_within(scene, before, sides_before, threading, run * step_move)) run /= 2;
       if (run > 1) {
         step += run;
