@@ -3,7 +3,7 @@
 // table, the OMPL table, the speed-ups and the targets with PASS / MISS.
 //
 //   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--generated N] [--generated-seconds S]
-//                    [--no-samples] [--quick]
+//                    [--no-samples] [--quick] [--generated-seed S]... [--write-generated DIR]
 //
 // rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
 // (5; 3 with --quick; no further runs once 5 s are spent), wall clock (std::chrono::steady_clock) around the whole call (IK of
@@ -25,13 +25,16 @@
 // 1 mm samples against the meshes themselves; the goal configuration valid); a path that fails
 // it is a failure. Success rate, median and 99th
 // percentile of the time over all runs (failures at the time they took), and the failures
-// grouped by their reason (numbers masked as #).
+// grouped by their reason (numbers masked as #). --generated-seed (repeatable) plans those seeds
+// instead of 1..N; --write-generated writes each generated scene to DIR/seedS.yaml (to study one
+// with `rrsim plan`).
 
 #include <CLI/CLI.hpp>
 
 #include "bench_stats.hpp"
 #include "ompl_peer.hpp"
 
+#include "rrsim/export/scene_writer.hpp"
 #include "rrsim/import/scene_loader.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
@@ -71,6 +74,8 @@ struct Options {
   double generated_seconds = 20.0;
   bool samples = true;
   bool quick = false;
+  std::vector<int> generated_seeds;  ///< empty: 1..generated
+  std::string write_generated;       ///< folder for the generated scenes' files; empty: none
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -87,7 +92,11 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   bool no_samples = false;
   app.add_flag("--no-samples", no_samples, "skip the sample scenes and OMPL (only the generated scenes)");
   app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats, 50 generated scenes");
+  app.add_option("--generated-seed", o.generated_seeds, "plan this generated seed (repeatable) instead of 1..N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--write-generated", o.write_generated, "write each generated scene to DIR/seedS.yaml");
   app.parse(argc, argv);
+  if (!o.generated_seeds.empty()) o.generated = static_cast<int>(o.generated_seeds.size());
   o.samples = !no_samples;
   if (o.quick && generated->count() == 0) o.generated = 50;
   if (o.quick) {
@@ -271,11 +280,18 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::vector<double> ms;
   std::map<std::string, std::vector<int>> failures;
   const auto section_started = Clock::now();
-  for (int seed = 1; seed <= opt.generated; ++seed) {
+  std::vector<int> planned_seeds = opt.generated_seeds;
+  for (int seed = 1; opt.generated_seeds.empty() && seed <= opt.generated; ++seed) planned_seeds.push_back(seed);
+  for (const int seed : planned_seeds) {
     std::string failure;
     double took_ms = 0.0;
     try {
       const rrsim::GeneratedScene generated = rrsim::generate_feasible_scene(static_cast<std::uint64_t>(seed));
+      if (!opt.write_generated.empty()) {
+        std::filesystem::create_directories(opt.write_generated);
+        rrsim::write_scene(std::filesystem::path(opt.write_generated) / ("seed" + std::to_string(seed) + ".yaml"),
+                           generated.scene);
+      }
       rrsim::PathOptions options;
       options.deadline = rrsim::Deadline::after(opt.generated_seconds);
       const auto started = Clock::now();
@@ -292,8 +308,8 @@ GeneratedNumbers run_generated(const Options& opt) {
     ++numbers.runs;
     ms.push_back(took_ms);
     if (!failure.empty()) failures[reason_key(failure)].push_back(seed);
-    if (seed % 10 == 0) {
-      std::printf("  ... %d scenes, %d planned, %.0f s\n", seed, numbers.success,
+    if (numbers.runs % 10 == 0) {
+      std::printf("  ... %d scenes, %d planned, %.0f s\n", numbers.runs, numbers.success,
                   std::chrono::duration<double>(Clock::now() - section_started).count());
       std::fflush(stdout);
     }

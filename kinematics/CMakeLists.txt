@@ -22,4 +22,5 @@ rrsim_add_layer(kinematics
     src/path_timing.cpp
     src/path_planner.cpp
     src/middle_configurations.cpp
+    src/tree_connect.cpp
   PUBLIC_DEPENDS rrsim::geometry)

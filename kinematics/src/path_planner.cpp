@@ -5,6 +5,7 @@
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/middle_configurations.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
+#include "rrsim/kinematics/tree_connect.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -272,6 +273,25 @@ class Planner {
       }
     }
     return connect(q, target, options_.max_depth, out);
+  }
+
+  /// Connects qa to qb by tree_connect() (tree_connect.hpp), appending the waypoints after qa
+  /// (qb last); on failure sets the last problem.
+  bool tree_connection(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, std::vector<Eigen::VectorXd>& out) {
+    report("connecting by random trees");
+    TreeConnectOptions tree;
+    tree.max_checks = options_.tree_checks;
+    tree.seed = options_.seed;
+    tree.motion = search_motion_;
+    tree.deadline = options_.deadline;
+    const TreeConnectResult found = tree_connect(scene_, ws_, qa, qb, tree);
+    expired_ = expired_ || found.expired;
+    if (!found.found) {
+      last_problem_ += "; then " + found.failure;
+      return false;
+    }
+    out.insert(out.end(), found.waypoints.begin() + 1, found.waypoints.end());
+    return true;
   }
 
   std::string stuck() const { return stuck_; }
@@ -702,7 +722,13 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     std::vector<Eigen::VectorXd> retraction;
     if (planner.pull_back(goal_q, retraction)) {
       std::vector<Eigen::VectorXd> link;
-      if (planner.relax(retraction.back(), start, link)) {
+      bool linked = planner.relax(retraction.back(), start, link);
+      if (!linked && !planner.expired() && options.tree_checks > 0) {
+        // The straight connection met a local minimum: two random trees go around it.
+        link.clear();
+        linked = planner.tree_connection(retraction.back(), start, link);
+      }
+      if (linked) {
         // link runs from the retracted configuration to the start: reverse everything.
         forward.push_back(start);
         for (auto it = link.rbegin() + 1; it != link.rend(); ++it) forward.push_back(*it);

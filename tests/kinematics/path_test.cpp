@@ -9,6 +9,7 @@
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
 #include "rrsim/kinematics/scene_generator.hpp"
+#include "rrsim/kinematics/tree_connect.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,13 +74,45 @@ TEST(PathPlanner, MiddleConfigurationsOnPaper12) { expect_valid_path("paper12", 
 TEST(PathPlanner, MiddleConfigurationsOnPaper14) { expect_valid_path("paper14", PathMethod::waypoints); }
 
 // A few generated feasible scenes (fixed seeds; rrsim_bench_plan --generated runs 200): each
-// gets a path that the 1 mm samples confirm, and every wall it threads has its event.
+// gets a path that the 1 mm samples confirm, and every wall it threads has its event. On seed 91
+// the straight connection to the start meets a local minimum (L3 held under pillar1): the random
+// trees go around it.
 TEST(PathPlanner, PullBackOnGeneratedScenes) {
-  for (const std::uint64_t seed : {4u, 18u, 22u, 28u}) {
+  for (const std::uint64_t seed : {4u, 18u, 22u, 28u, 91u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
     const GeneratedScene generated = generate_feasible_scene(seed);
     ASSERT_TRUE(generated.scene.start.has_value());
     expect_valid_path(generated.scene, PathMethod::pull_back);
+  }
+}
+
+// The trees go around a ball that the straight motion between two valid configurations hits, by
+// segments that the 1 mm samples confirm.
+TEST(TreeConnect, GoesAroundABallInTheWay) {
+  Scene scene = load_sample("paper12");
+  scene.obstacles.clear();
+  scene.passages.clear();
+  Eigen::VectorXd qa = *scene.start;
+  qa[1] = 0.8;  // the arm leans over
+  Eigen::VectorXd qb = qa;
+  qb[0] += 1.5;  // and swings about the base's axis
+  KinematicsWorkspace ws(scene.robot);
+  forward_kinematics(scene.robot, ws, 0.5 * (qa + qb));
+  const Vec3 middle = 0.5 * (ws.points[4] + ws.points[5]);
+  scene.obstacles.push_back({"ball1", Ball{middle, 0.05}});
+  const ValidityOptions free{.require_goal = false, .require_passages = false};
+  ASSERT_TRUE(check_configuration(scene, ws, qa, free).valid);
+  ASSERT_TRUE(check_configuration(scene, ws, qb, free).valid);
+  ASSERT_FALSE(certify_motion(scene, ws, qa, qb).valid);
+  const TreeConnectResult tree = tree_connect(scene, ws, qa, qb);
+  ASSERT_TRUE(tree.found) << tree.failure;
+  ASSERT_GE(tree.waypoints.size(), 3u);
+  EXPECT_EQ(tree.waypoints.front(), qa);
+  EXPECT_EQ(tree.waypoints.back(), qb);
+  EXPECT_LE(tree.checks, TreeConnectOptions{}.max_checks);
+  for (std::size_t k = 0; k + 1 < tree.waypoints.size(); ++k) {
+    const MotionCheck check = check_motion(scene, ws, tree.waypoints[k], tree.waypoints[k + 1]);
+    EXPECT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
   }
 }
 

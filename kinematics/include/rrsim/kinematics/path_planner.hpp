@@ -26,7 +26,8 @@
 ///   PathResult::method then says "waypoints".
 /// - Connection: a straight segment where certify_motion() proves it; else its midpoint (or, when
 ///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
-///   bounded depth.
+///   bounded depth; where that fails too, two random trees grown towards each other
+///   (tree_connect.hpp).
 /// Events: between consecutive waypoints, each joint (and the tool tip) whose side of a wall's
 /// mid-plane changes inside the wall's extent: "J10 passed through wall2".
 
@@ -71,6 +72,7 @@ struct PathOptions {
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
   int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
+  int tree_checks = 20000;      ///< segment proofs of the random trees (tree_connect.hpp) where that connection fails; 0: none
   std::uint64_t seed = 1;       ///< of those perturbations
   MotionOptions motion;
   TimingLimits timing;
