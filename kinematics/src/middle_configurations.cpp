@@ -2,6 +2,7 @@
 
 #include "rrsim/kinematics/constraint_equations.hpp"
 #include "rrsim/kinematics/newton_solver.hpp"
+#include "rrsim/kinematics/tree_connect.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -96,10 +97,15 @@ class MiddlePlanner {
 
   const Route& route() const { return route_; }
 
+  /// Route arc of the approach point: up to it the tool runs in free space, the whole body before the first wall.
+  double free_end() const {
+    return passes_.empty() ? route_.length() : passes_.front().route_arc - passes_.front().lead;
+  }
+
   /// Tool route arcs of the middle configurations, the goal's (the route's end) last.
   std::vector<double> targets() const {
     std::vector<double> s;
-    const double free_end = passes_.empty() ? route_.length() : passes_.front().route_arc - passes_.front().lead;
+    const double free_end = this->free_end();
     const int free_steps = std::max(1, static_cast<int>(std::ceil(free_end / options_.free_spacing)));
     for (int k = 1; k <= free_steps; ++k) s.push_back(free_end * k / free_steps);
     const double rest = route_.length() - free_end;
@@ -439,11 +445,11 @@ MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eig
   // at each G_k a seam F_k -> G_k where the forward nodes reach; when none holds, seams between the
   // last forward and the first backward nodes, nearest in joint space first.
   std::string backward_failure, seam_failure;
+  std::vector<Eigen::VectorXd> G(K + 1);
+  std::vector<std::vector<Eigen::VectorXd>> tail(K);  // tail[k]: the waypoints after G_k up to G_(k+1)
+  G[K] = goal_q;
+  std::size_t first = K;  // the earliest backward node
   if (!found && !planner.expired()) {
-    std::vector<Eigen::VectorXd> G(K + 1);
-    std::vector<std::vector<Eigen::VectorXd>> tail(K);  // tail[k]: the waypoints after G_k up to G_(k+1)
-    G[K] = goal_q;
-    std::size_t first = K;  // the earliest backward node
     const auto join = [&](std::size_t i, std::size_t j, const std::vector<Eigen::VectorXd>& seam) {
       waypoints.assign(forward.begin(), forward.begin() + static_cast<std::ptrdiff_t>(forward_end[i]));
       waypoints.insert(waypoints.end(), seam.begin(), seam.end());
@@ -489,6 +495,25 @@ MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eig
       }
     }
   }
+  // Else, when the arm came back out of every opening, random trees from the start to the earliest
+  // backward node (the straight route through free space may run into a wall the arm must go around).
+  std::string tree_failure;
+  if (!found && !planner.expired() && options.tree_checks > 0 && first < K && s[first] <= planner.free_end() + 1e-9) {
+    TreeConnectOptions tree;
+    tree.max_checks = options.tree_checks;
+    tree.motion = options.motion;
+    tree.deadline = options.deadline;
+    KinematicsWorkspace ws(scene.robot);
+    TreeConnectResult joined = tree_connect(scene, ws, *scene.start, G[first], tree);
+    result.segment_checks += joined.checks;
+    if (joined.found) {
+      waypoints = std::move(joined.waypoints);
+      for (std::size_t k = first; k < K; ++k) waypoints.insert(waypoints.end(), tail[k].begin(), tail[k].end());
+      found = true;
+    } else {
+      tree_failure = joined.failure;
+    }
+  }
   result.expired = planner.was_expired();
   if (result.expired) {
     found = false;
@@ -496,7 +521,8 @@ MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eig
   } else if (!found) {
     result.failure = "from the start: " + forward_failure + "; back from the goal: " +
                      (backward_failure.empty() ? "reached the start's side" : backward_failure) +
-                     (seam_failure.empty() ? std::string() : "; no seam between them: " + seam_failure);
+                     (seam_failure.empty() ? std::string() : "; no seam between them: " + seam_failure) +
+                     (tree_failure.empty() ? std::string() : "; from the start to the arm come back: " + tree_failure);
   }
   result.found = found;
   if (found) {

@@ -86,6 +86,31 @@ TEST(PathPlanner, PullBackOnGeneratedScenes) {
   }
 }
 
+// Generated seed 135: the pull-back is stuck (the body lags in wall1) and the middle
+// configurations fall back: back from the goal they bring the arm out of both walls, but the
+// straight tool route from the start runs into wall1 (the start's upper arm is beyond its edge);
+// the random trees join the start to them.
+TEST(PathPlanner, WaypointsFallbackJoinsTheStartByTrees) {
+  const GeneratedScene generated = generate_feasible_scene(135);
+  ASSERT_TRUE(generated.scene.start.has_value());
+  const Scene& scene = generated.scene;
+  const PathResult path = plan_path(scene);
+  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+  EXPECT_EQ(path.method, "waypoints");
+  EXPECT_EQ(path.waypoints.front(), *scene.start);
+  KinematicsWorkspace ws(scene.robot);
+  EXPECT_TRUE(check_configuration(scene, ws, path.waypoints.back()).valid);
+  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+    const MotionCheck check = check_motion(scene, ws, path.waypoints[k], path.waypoints[k + 1]);
+    EXPECT_TRUE(check.valid) << "segment " << k << " at t " << check.invalid_t << ": " << check.problem;
+  }
+  for (const char* wall : {"wall1", "wall2"}) {
+    EXPECT_TRUE(std::any_of(path.events.begin(), path.events.end(),
+                            [&](const PathEvent& e) { return e.text.ends_with(std::string("passed through ") + wall); }))
+        << "no event for " << wall;
+  }
+}
+
 // The trees go around a ball that the straight motion between two valid configurations hits, by
 // segments that the 1 mm samples confirm.
 TEST(TreeConnect, GoesAroundABallInTheWay) {

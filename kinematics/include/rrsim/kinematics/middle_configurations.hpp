@@ -23,7 +23,9 @@
 /// before; where that gets stuck, backward from the goal solution (the arm pulled back along the
 /// route), and the two are joined at the first route arc, seen from the goal, where the segment
 /// between the forward and the backward configuration is valid; when they do not meet, the last
-/// few forward nodes are tried against the first few backward ones, nearest in joint space first.
+/// few forward nodes are tried against the first few backward ones, nearest in joint space first;
+/// when the backward nodes came back out of every opening (the tool at or before the approach
+/// point), two random trees (tree_connect.hpp) join the start to the earliest of them.
 /// Between consecutive middle configurations the robot moves linearly in joint space; a segment
 /// that check_motion() (path_validity.hpp) does not prove valid gets a middle configuration at
 /// the mid route arc, solved from the joint-space midpoint, and both halves are checked again,
@@ -52,6 +54,7 @@ struct MiddleConfigurationOptions {
   int nearest_passes = 1;        ///< steps along the solution set towards the warm start after each solve
   double ik_tolerance = 0.01;    ///< metres (and radians): the largest residual a middle configuration may keep
   bool thin_passages = false;    ///< hold every wall's link by the thin model (its line through the opening's centre)
+  int tree_checks = 20000;       ///< segment proofs of the random trees from the start to the arm come back (0: none)
   MotionOptions motion;          ///< the motion check between waypoints
   Deadline deadline;             ///< checked before every solve and every segment check
   std::function<void(const std::string&)> progress;  ///< called about once a second while planning

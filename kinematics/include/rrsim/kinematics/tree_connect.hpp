@@ -25,7 +25,7 @@ namespace rrsim {
 struct TreeConnectOptions {
   int max_checks = 20000;    ///< segment proofs it may spend (the shortcuts included)
   double spread = 1.5;       ///< radians the sampling box reaches beyond the two ends on each joint
-  double max_move = 0.1;     ///< metres of robot motion per tree edge
+  double max_move = 0.4;     ///< metres of robot motion per tree edge
   std::uint64_t seed = 1;    ///< of the samples
   MotionOptions motion;      ///< of certify_motion()
   Deadline deadline;         ///< checked before every segment proof
