@@ -153,6 +153,32 @@ const char* to_string(IkMethod method) {
 namespace {
 
 /// Solves with the scene's passages as they are; fills everything of `out` but the time.
+/// When no candidate converged: the passage rows put each link through its opening's centre
+/// (the thin model) or on its axis (the thick one), which together with the pose may have no exact
+/// solution on a robot with no redundancy to spare, although the openings' play allows one. The
+/// nearest candidate is then converged on the goal pose alone (Newton, from where it stopped; it
+/// moves little) and kept when the whole validity test passes (threading included).
+void polish_on_pose(const Scene& scene, const ConstraintEquations& exact, const Eigen::VectorXd& nearest,
+                    const IkOptions& options, IkResult& out) {
+  ConstraintEquations pose = exact;
+  pose.passages.clear();
+  pose.contacts.clear();
+  NewtonWorkspace newton(scene.robot, pose);
+  NewtonOptions newton_options;
+  newton_options.tolerance = options.tolerance;
+  newton_options.max_iterations = options.max_iterations;
+  const SolveResult polished = solve_newton(scene.robot, pose, newton, nearest, newton_options);
+  ++out.candidates;
+  if (polished.status != SolveStatus::converged) return;
+  KinematicsWorkspace ws(scene.robot);
+  IkSolution solution;
+  solution.q = polished.q;
+  solution.report = check_configuration(scene, ws, polished.q);
+  solution.iterations = polished.iterations;
+  solution.branch = "the nearest candidate converged on the pose alone";
+  if (solution.report.valid) out.solutions.push_back(std::move(solution));
+}
+
 void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult& out) {
   const Chain& chain = scene.robot;
   const ConstraintEquations exact = make_equations(scene);
@@ -178,6 +204,9 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
       best_problem = why;
     }
   };
+  // The candidate that came nearest to the pose without converging (see polish_on_pose()).
+  double nearest_residual = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd nearest;
   // An obstacle or link that a candidate touches becomes a contact limit (II.B.1-2), kept at a
   // quarter of the link radius beyond touching; the candidate is converged again from where it is.
   const double contact_gap = std::max(scene.solver.margin, 0.0) + 0.25 * chain.radius;
@@ -255,6 +284,10 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
           why << worst_constraint(scene, eq, ws, c.result.q) << " could not be met (" << to_string(c.result.status)
               << "): best residual " << c.result.position_residual << " m, " << c.result.orientation_residual << " rad";
           note_failure(residual, why.str());
+          if (residual < nearest_residual) {
+            nearest_residual = residual;
+            nearest = c.result.q;
+          }
           break;
         }
         IkSolution solution;
@@ -290,6 +323,7 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
     // --all enumerates the branches of the first initial value; the others are only fallbacks.
     if (!out.solutions.empty()) break;
   }
+  if (out.solutions.empty() && !out.expired && nearest.size() > 0) polish_on_pose(scene, exact, nearest, options, out);
   std::stable_sort(out.solutions.begin(), out.solutions.end(), [](const IkSolution& a, const IkSolution& b) {
     return a.report.min_clearance > b.report.min_clearance;
   });

@@ -3,6 +3,7 @@
 // solutions sorted by clearance.
 
 #include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/scene_generator.hpp"
 
 #include "sample_scenes.hpp"
 
@@ -82,6 +83,19 @@ TEST(IkSolver, TouchedBallBecomesAContactLimit) {
   for (const ObstacleClearance& c : report.obstacles) {
     if (!std::holds_alternative<Wall>(scene.obstacles[c.obstacle].shape)) EXPECT_GT(c.clearance, 0.0);
   }
+}
+
+// Generated seed 78: 10 joints against the pose and two thin holes, 10 equations; the
+// links through both opening centres and the pose have no exact common solution (Newton stops
+// some 6e-5 from it), but the openings' play allows one (the scene was built around one). The
+// nearest candidate converged on the pose alone is valid, threading included.
+TEST(IkSolver, NearestCandidateOnThePoseAloneWhenThePassageCentresOverconstrain) {
+  const GeneratedScene generated = generate_feasible_scene(78);
+  ASSERT_EQ(generated.scene.robot.dof(), 10);
+  const IkResult result = solve_ik(generated.scene);
+  expect_valid_solutions(generated.scene, result, "generated seed 78");
+  ASSERT_FALSE(result.solutions.empty());
+  EXPECT_EQ(result.solutions.front().branch, "the nearest candidate converged on the pose alone");
 }
 
 TEST(IkSolver, UnreachableGoalFailsWithAReason) {

@@ -8,7 +8,9 @@
 /// contact as a one-sided equation (up to four rounds). When no candidate is valid, the next
 /// initial value is tried: the start itself, then the backbone bulged the other ways; then all
 /// of them again with thick passages relaxed to the thin model (the link's line through the
-/// opening's centre, for openings with play). With `all`, every combination of the blocks'
+/// opening's centre, for openings with play). When none converges, the candidate nearest to
+/// converging is converged on the goal pose alone (passage rows dropped: through the centres they
+/// can overconstrain a robot with no redundancy to spare) and kept when it is valid. With `all`, every combination of the blocks'
 /// first branches is converged, the valid ones kept, duplicates removed (1e-3 rad in every
 /// joint) and sorted by clearance, largest first.
 
