@@ -294,6 +294,28 @@ class Planner {
     return true;
   }
 
+  /// Replaces each segment of `path` that certify_motion() does not prove by connect(), or else
+  /// tree_connection(), between its ends; false when one of them finds none.
+  bool prove_segments(std::vector<Eigen::VectorXd>& path) {
+    std::vector<Eigen::VectorXd> proven{path.front()};
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      if (out_of_time()) return false;
+      if (certify_motion(scene_, ws_, path[k], path[k + 1], search_motion_).valid) {
+        proven.push_back(path[k + 1]);
+        continue;
+      }
+      std::vector<Eigen::VectorXd> piece;
+      checks_left_ = options_.max_checks;
+      if (!connect(path[k], path[k + 1], options_.max_depth, piece)) {
+        piece.clear();
+        if (options_.tree_checks <= 0 || !tree_connection(path[k], path[k + 1], piece)) return false;
+      }
+      proven.insert(proven.end(), piece.begin(), piece.end());
+    }
+    path = std::move(proven);
+    return true;
+  }
+
   std::string stuck() const { return stuck_; }
   /// Whether the deadline stopped the planner, and what it was doing then.
   bool expired() const { return expired_; }
@@ -763,12 +785,18 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   } else if (found) {
     forward.front() = start;
     forward.back() = goal_q;
+    // Every path handed out has passed the exact validity test end to end, whatever built it.
+    result.waypoints = forward;
+    std::string problem = measure(scene, result, options.motion);
+    // The middle configurations check their segments by 1 mm samples; one the proof refuses is
+    // replaced by a proven connection between its ends.
+    if (!problem.empty() && options.method == PathMethod::waypoints && planner.prove_segments(forward)) {
+      result.waypoints = forward;
+      problem = measure(scene, result, options.motion);
+    }
     result.status = PathStatus::found;
-    result.waypoints = std::move(forward);
     result.t = time_parameterise(result.waypoints, options.timing);
     result.events = path_events(scene, result.waypoints);
-    // Every path handed out has passed the exact validity test end to end, whatever built it.
-    const std::string problem = measure(scene, result, options.motion);
     if (!problem.empty()) {
       result.status = PathStatus::stuck;
       result.failure = "the planned path fails its own validity test: " + problem;

@@ -111,6 +111,22 @@ TEST(PathPlanner, WaypointsFallbackJoinsTheStartByTrees) {
   }
 }
 
+// Generated seed 208: the pull-back is stuck and the middle configurations find a path, but one
+// of its segments, accepted by their 1 mm samples, comes too close to a wall for the proof; it is
+// replaced by a proven connection, so the path is handed out proven.
+TEST(PathPlanner, WaypointsSegmentsTheProofRefusesAreReconnected) {
+  const GeneratedScene generated = generate_feasible_scene(208);
+  ASSERT_TRUE(generated.scene.start.has_value());
+  const Scene& scene = generated.scene;
+  const PathResult path = plan_path(scene);
+  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+  EXPECT_EQ(path.method, "waypoints");
+  KinematicsWorkspace ws(scene.robot);
+  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+    EXPECT_TRUE(certify_motion(scene, ws, path.waypoints[k], path.waypoints[k + 1]).valid) << "segment " << k;
+  }
+}
+
 // The trees go around a ball that the straight motion between two valid configurations hits, by
 // segments that the 1 mm samples confirm.
 TEST(TreeConnect, GoesAroundABallInTheWay) {

@@ -23,7 +23,8 @@
 /// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
-///   PathResult::method then says "waypoints".
+///   PathResult::method then says "waypoints". Its segments are checked by 1 mm samples; one that
+///   certify_motion() then refuses is replaced by a connection (below) between its ends.
 /// - Connection: a straight segment where certify_motion() proves it; else its midpoint (or, when
 ///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
 ///   bounded depth; where that fails too, two random trees grown towards each other
