@@ -4,6 +4,7 @@
 //
 //   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--generated N] [--generated-seconds S]
 //                    [--no-samples] [--quick] [--profile SCENE [--count N]]
+//                    [--generated-seed S]... [--write-generated DIR]
 //
 // rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
 // (5; 3 with --quick; no further runs once 5 s are spent), wall clock (std::chrono::steady_clock) around the whole call (IK of
@@ -31,12 +32,16 @@
 // For instruction counts, under callgrind:
 //   valgrind --tool=callgrind --toggle-collect='rrsim::plan_path*' rrsim_bench_plan --profile paper14
 // (only plan_path's instructions are counted, goal IK and final proof included; divide by the count).
+// --generated-seed (repeatable) plans those seeds
+// instead of 1..N; --write-generated writes each generated scene to DIR/seedS.yaml (to study one
+// with `rrsim plan`).
 
 #include <CLI/CLI.hpp>
 
 #include "bench_stats.hpp"
 #include "ompl_peer.hpp"
 
+#include "rrsim/export/scene_writer.hpp"
 #include "rrsim/import/scene_loader.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
@@ -78,6 +83,8 @@ struct Options {
   bool quick = false;
   std::string profile;  ///< a sample scene: only its pull-back loop, for profiling
   int count = 20;       ///< plans of the profile loop
+  std::vector<int> generated_seeds;  ///< empty: 1..generated
+  std::string write_generated;       ///< folder for the generated scenes' files; empty: none
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -97,7 +104,11 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   app.add_option("--profile", o.profile, "only plan this sample scene (pull-back) --count times, for profiling")
       ->check(CLI::IsMember({"paper12", "paper14", "six", "desk"}));
   app.add_option("--count", o.count, "plans of --profile (default 20)")->check(CLI::PositiveNumber);
+  app.add_option("--generated-seed", o.generated_seeds, "plan this generated seed (repeatable) instead of 1..N")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--write-generated", o.write_generated, "write each generated scene to DIR/seedS.yaml");
   app.parse(argc, argv);
+  if (!o.generated_seeds.empty()) o.generated = static_cast<int>(o.generated_seeds.size());
   o.samples = !no_samples;
   if (o.quick && generated->count() == 0) o.generated = 50;
   if (o.quick) {
@@ -281,11 +292,18 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::vector<double> ms;
   std::map<std::string, std::vector<int>> failures;
   const auto section_started = Clock::now();
-  for (int seed = 1; seed <= opt.generated; ++seed) {
+  std::vector<int> planned_seeds = opt.generated_seeds;
+  for (int seed = 1; opt.generated_seeds.empty() && seed <= opt.generated; ++seed) planned_seeds.push_back(seed);
+  for (const int seed : planned_seeds) {
     std::string failure;
     double took_ms = 0.0;
     try {
       const rrsim::GeneratedScene generated = rrsim::generate_feasible_scene(static_cast<std::uint64_t>(seed));
+      if (!opt.write_generated.empty()) {
+        std::filesystem::create_directories(opt.write_generated);
+        rrsim::write_scene(std::filesystem::path(opt.write_generated) / ("seed" + std::to_string(seed) + ".yaml"),
+                           generated.scene);
+      }
       rrsim::PathOptions options;
       options.deadline = rrsim::Deadline::after(opt.generated_seconds);
       const auto started = Clock::now();
@@ -302,8 +320,8 @@ GeneratedNumbers run_generated(const Options& opt) {
     ++numbers.runs;
     ms.push_back(took_ms);
     if (!failure.empty()) failures[reason_key(failure)].push_back(seed);
-    if (seed % 10 == 0) {
-      std::printf("  ... %d scenes, %d planned, %.0f s\n", seed, numbers.success,
+    if (numbers.runs % 10 == 0) {
+      std::printf("  ... %d scenes, %d planned, %.0f s\n", numbers.runs, numbers.success,
                   std::chrono::duration<double>(Clock::now() - section_started).count());
       std::fflush(stdout);
     }

@@ -23,4 +23,5 @@ rrsim_add_layer(kinematics
     src/tool_orientation_hold.cpp
     src/path_planner.cpp
     src/middle_configurations.cpp
+    src/tree_connect.cpp
   PUBLIC_DEPENDS rrsim::geometry)

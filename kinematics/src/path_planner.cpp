@@ -6,6 +6,7 @@
 #include "rrsim/kinematics/middle_configurations.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/tool_orientation_hold.hpp"
+#include "rrsim/kinematics/tree_connect.hpp"
 
 #include "dense_cholesky.hpp"
 #include "normal_equations.hpp"
@@ -277,6 +278,47 @@ class Planner {
       }
     }
     return connect(q, target, options_.max_depth, out);
+  }
+
+  /// Connects qa to qb by tree_connect() (tree_connect.hpp), appending the waypoints after qa
+  /// (qb last); on failure sets the last problem.
+  bool tree_connection(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, std::vector<Eigen::VectorXd>& out) {
+    report("connecting by random trees");
+    TreeConnectOptions tree;
+    tree.max_checks = options_.tree_checks;
+    tree.seed = options_.seed;
+    tree.motion = search_motion_;
+    tree.deadline = options_.deadline;
+    const TreeConnectResult found = tree_connect(scene_, ws_, qa, qb, tree);
+    expired_ = expired_ || found.expired;
+    if (!found.found) {
+      last_problem_ += "; then " + found.failure;
+      return false;
+    }
+    out.insert(out.end(), found.waypoints.begin() + 1, found.waypoints.end());
+    return true;
+  }
+
+  /// Replaces each segment of `path` that certify_motion() does not prove by connect(), or else
+  /// tree_connection(), between its ends; false when one of them finds none.
+  bool prove_segments(std::vector<Eigen::VectorXd>& path) {
+    std::vector<Eigen::VectorXd> proven{path.front()};
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      if (out_of_time()) return false;
+      if (certify_motion(scene_, ws_, path[k], path[k + 1], search_motion_).valid) {
+        proven.push_back(path[k + 1]);
+        continue;
+      }
+      std::vector<Eigen::VectorXd> piece;
+      checks_left_ = options_.max_checks;
+      if (!connect(path[k], path[k + 1], options_.max_depth, piece)) {
+        piece.clear();
+        if (options_.tree_checks <= 0 || !tree_connection(path[k], path[k + 1], piece)) return false;
+      }
+      proven.insert(proven.end(), piece.begin(), piece.end());
+    }
+    path = std::move(proven);
+    return true;
   }
 
   std::string stuck() const { return stuck_; }
@@ -816,7 +858,13 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     std::vector<Eigen::VectorXd> retraction;
     if (planner.pull_back(goal_q, retraction)) {
       std::vector<Eigen::VectorXd> link;
-      if (planner.relax(retraction.back(), start, link)) {
+      bool linked = planner.relax(retraction.back(), start, link);
+      if (!linked && !planner.expired() && options.tree_checks > 0) {
+        // The straight connection met a local minimum: two random trees go around it.
+        link.clear();
+        linked = planner.tree_connection(retraction.back(), start, link);
+      }
+      if (linked) {
         // link runs from the retracted configuration to the start: reverse everything.
         forward.push_back(start);
         for (auto it = link.rbegin() + 1; it != link.rend(); ++it) forward.push_back(*it);
@@ -858,12 +906,18 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.orientation_held = hold.held_count;
       result.orientation_inner = hold.inner_count;
     }
+    // Every path handed out has passed the exact validity test end to end, whatever built it.
+    result.waypoints = forward;
+    std::string problem = measure(scene, result, options.motion, planner.proofs());
+    // The middle configurations check their segments by 1 mm samples; one the proof refuses is
+    // replaced by a proven connection between its ends.
+    if (!problem.empty() && options.method == PathMethod::waypoints && planner.prove_segments(forward)) {
+      result.waypoints = forward;
+      problem = measure(scene, result, options.motion, planner.proofs());
+    }
     result.status = PathStatus::found;
-    result.waypoints = std::move(forward);
     result.t = time_parameterise(result.waypoints, options.timing);
     result.events = path_events(scene, result.waypoints);
-    // Every path handed out has passed the exact validity test end to end, whatever built it.
-    const std::string problem = measure(scene, result, options.motion, planner.proofs());
     if (!problem.empty()) {
       result.status = PathStatus::stuck;
       result.failure = "the planned path fails its own validity test: " + problem;

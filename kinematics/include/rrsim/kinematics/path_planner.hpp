@@ -23,13 +23,15 @@
 /// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
-///   PathResult::method then says "waypoints".
+///   PathResult::method then says "waypoints". Its segments are checked by 1 mm samples; one that
+///   certify_motion() then refuses is replaced by a connection (below) between its ends.
 /// - Held orientation (PathOptions::hold_orientation): after either method, the wrist turns the
 ///   tool to the chosen rotation at every waypoint where the motion stays proven
 ///   (tool_orientation_hold.hpp).
 /// - Connection: a straight segment where certify_motion() proves it; else its midpoint (or, when
 ///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
-///   bounded depth.
+///   bounded depth; where that fails too, two random trees grown towards each other
+///   (tree_connect.hpp).
 /// Events: between consecutive waypoints, each joint (and the tool tip) whose side of a wall's
 /// mid-plane changes inside the wall's extent: "J10 passed through wall2".
 
@@ -75,6 +77,7 @@ struct PathOptions {
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
   int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
+  int tree_checks = 20000;      ///< segment proofs of the random trees (tree_connect.hpp) where that connection fails; 0: none
   std::uint64_t seed = 1;       ///< of those perturbations
   /// The tool's rotation (R_WT) the wrist holds along the path where the obstacles allow it
   /// (tool_orientation_hold.hpp); none: the wrist moves as planned.
