@@ -20,6 +20,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <variant>
 
 namespace rrsim {
@@ -212,13 +213,22 @@ TEST(PathEvents, FindWhatEverySampleFinds) {
 // configurations fall back: back from the goal they bring the arm out of both walls, but the
 // straight tool route from the start runs into wall1 (the start's upper arm is beyond its edge);
 // the random trees join the start to them.
-TEST(PathPlanner, WaypointsFallbackJoinsTheStartByTrees) {
-  const GeneratedScene generated = generate_feasible_scene(135);
-  ASSERT_TRUE(generated.scene.start.has_value());
-  const Scene& scene = generated.scene;
-  const PathResult path = plan_path(scene);
+// The generated scene of `seed`, which the pull-back is stuck on and its fallback plans.
+Scene generated_with_start(std::uint64_t seed) {
+  GeneratedScene generated = generate_feasible_scene(seed);
+  if (!generated.scene.start) throw std::logic_error("generated scene " + std::to_string(seed) + " has no start");
+  return std::move(generated.scene);
+}
+
+void expect_found_by_waypoints(const PathResult& path) {
   ASSERT_EQ(path.status, PathStatus::found) << path.failure;
   EXPECT_EQ(path.method, "waypoints");
+}
+
+TEST(PathPlanner, WaypointsFallbackJoinsTheStartByTrees) {
+  const Scene scene = generated_with_start(135);
+  const PathResult path = plan_path(scene);
+  ASSERT_NO_FATAL_FAILURE(expect_found_by_waypoints(path));
   EXPECT_EQ(path.waypoints.front(), *scene.start);
   KinematicsWorkspace ws(scene.robot);
   EXPECT_TRUE(check_configuration(scene, ws, path.waypoints.back()).valid);
@@ -237,12 +247,9 @@ TEST(PathPlanner, WaypointsFallbackJoinsTheStartByTrees) {
 // of its segments, accepted by their 1 mm samples, comes too close to a wall for the proof; it is
 // replaced by a proven connection, so the path is handed out proven.
 TEST(PathPlanner, WaypointsSegmentsTheProofRefusesAreReconnected) {
-  const GeneratedScene generated = generate_feasible_scene(208);
-  ASSERT_TRUE(generated.scene.start.has_value());
-  const Scene& scene = generated.scene;
+  const Scene scene = generated_with_start(208);
   const PathResult path = plan_path(scene);
-  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
-  EXPECT_EQ(path.method, "waypoints");
+  ASSERT_NO_FATAL_FAILURE(expect_found_by_waypoints(path));
   KinematicsWorkspace ws(scene.robot);
   for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
     EXPECT_TRUE(certify_motion(scene, ws, path.waypoints[k], path.waypoints[k + 1]).valid) << "segment " << k;
