@@ -33,6 +33,8 @@ std::string path_json(const Scene& scene, const PathResult& path) {
   if (path.orientation_held >= 0) {
     doc["stats"]["orientation_held"] = path.orientation_held;
     doc["stats"]["orientation_inner"] = path.orientation_inner;
+    doc["stats"]["orientation_mean_deviation_deg"] = path.orientation_deviation * 180.0 / M_PI;
+    doc["stats"]["orientation_planned_mean_deviation_deg"] = path.orientation_planned_deviation * 180.0 / M_PI;
   }
   if (!scene.meshes.empty()) {
     doc["mesh_clearance"] =
@@ -72,7 +74,9 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   if (!scene.meshes.empty()) out << "  min clearance to the meshes themselves " << path.mesh_clearance << " m\n";
   if (path.orientation_held >= 0) {
     out << "  tool orientation held at " << path.orientation_held << " of the " << path.orientation_inner
-        << " waypoints between the start and the goal (elsewhere the obstacles need the wrist)\n";
+        << " waypoints between the start and the goal; elsewhere turned towards it as far as the obstacles allow: "
+        << "mean deviation " << path.orientation_deviation * 180.0 / M_PI << " deg ("
+        << path.orientation_planned_deviation * 180.0 / M_PI << " deg as planned)\n";
   }
   out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
       << " s (trapezoidal per segment, stopping at each waypoint)\n";

@@ -905,6 +905,10 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       const OrientationHold hold = hold_tool_orientation(scene, forward, *options.hold_orientation, hold_options);
       result.orientation_held = hold.held_count;
       result.orientation_inner = hold.inner_count;
+      for (std::size_t k = 1; k + 1 < forward.size(); ++k) {
+        result.orientation_deviation += hold.deviation[k] / hold.inner_count;
+        result.orientation_planned_deviation += hold.planned_deviation[k] / hold.inner_count;
+      }
     }
     // Every path handed out has passed the exact validity test end to end, whatever built it.
     result.waypoints = forward;

@@ -3,6 +3,8 @@
 #include "rrsim/kinematics/analytic/position_orientation.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,6 +50,10 @@ std::vector<Eigen::VectorXd> oriented_candidates(const Chain& chain, KinematicsW
   return candidates;
 }
 
+double rotation_angle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
 }  // namespace
 
 OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::VectorXd>& waypoints,
@@ -55,6 +61,11 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
   const MotionOptions& motion = options.motion;
   OrientationHold hold;
   hold.held.assign(waypoints.size(), false);
+  hold.planned_deviation.assign(waypoints.size(), 0.0);
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    hold.planned_deviation[k] = rotation_angle(tool_pose(scene.robot, waypoints[k]).linear(), rotation);
+  }
+  hold.deviation = hold.planned_deviation;
   if (waypoints.size() < 3) return hold;
   hold.inner_count = static_cast<int>(waypoints.size()) - 2;
   const Chain& chain = scene.robot;
@@ -69,14 +80,35 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
     // than keep_clearance when that is less.
     const double planned = std::min(clearance(waypoints[k - 1], waypoints[k]), clearance(waypoints[k], waypoints[k + 1]));
     const double floor = std::min(planned, options.keep_clearance);
-    for (const Eigen::VectorXd& candidate : oriented_candidates(chain, ws, waypoints[k], waypoints[k - 1], rotation)) {
-      if (!(clearance(waypoints[k - 1], candidate) >= floor)) continue;
-      if (!(clearance(candidate, waypoints[k + 1]) >= floor)) continue;
-      waypoints[k] = candidate;
-      hold.held[k] = true;
-      ++hold.held_count;
-      break;
+    // The first wrist setting for `target` whose two segments keep that, if any.
+    const auto acceptable = [&](const Eigen::Matrix3d& target) -> std::optional<Eigen::VectorXd> {
+      for (const Eigen::VectorXd& candidate : oriented_candidates(chain, ws, waypoints[k], waypoints[k - 1], target)) {
+        if (clearance(waypoints[k - 1], candidate) >= floor && clearance(candidate, waypoints[k + 1]) >= floor) {
+          return candidate;
+        }
+      }
+      return std::nullopt;
+    };
+    std::optional<Eigen::VectorXd> changed = acceptable(rotation);
+    hold.held[k] = changed.has_value();
+    if (!changed) {
+      // Turned towards it as far as the obstacles allow: bisection on the fraction of the turn
+      // from the planned rotation (fraction 0, valid) to the held one (fraction 1, refused).
+      const Eigen::Quaterniond from(tool_pose(chain, waypoints[k]).linear()), to(rotation);
+      double lower = 0.0, upper = 1.0;
+      for (int i = 0; i < options.bisections; ++i) {
+        const double middle = 0.5 * (lower + upper);
+        if (std::optional<Eigen::VectorXd> partial = acceptable(from.slerp(middle, to).toRotationMatrix())) {
+          lower = middle;
+          changed = std::move(partial);
+        } else {
+          upper = middle;
+        }
+      }
     }
+    if (changed) waypoints[k] = std::move(*changed);
+    hold.held_count += hold.held[k];
+    hold.deviation[k] = rotation_angle(tool_pose(chain, waypoints[k]).linear(), rotation);
   }
   return hold;
 }

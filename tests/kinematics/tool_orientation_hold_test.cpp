@@ -42,22 +42,28 @@ void expect_orientation_held(const char* sample) {
   EXPECT_EQ(waypoints.front(), planned.waypoints.front());
   EXPECT_EQ(waypoints.back(), planned.waypoints.back());
   const int n = scene.robot.dof();
-  int changed_elsewhere = 0;
+  int turned_part_way = 0;
+  ASSERT_EQ(hold.deviation.size(), waypoints.size());
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
-    const Eigen::Matrix3d tool = tool_pose(scene.robot, waypoints[k]).linear();
+    const double deviation = rotation_angle(tool_pose(scene.robot, waypoints[k]).linear(), held);
+    const double planned_deviation = rotation_angle(tool_pose(scene.robot, planned.waypoints[k]).linear(), held);
+    EXPECT_NEAR(hold.deviation[k], deviation, 1e-9) << "waypoint " << k;
+    EXPECT_NEAR(hold.planned_deviation[k], planned_deviation, 1e-9) << "waypoint " << k;
+    // Only the wrist moved, within its limits, and never away from the held rotation.
+    EXPECT_EQ(waypoints[k].head(n - 3), planned.waypoints[k].head(n - 3)) << "waypoint " << k;
+    for (int j = n - 3; j < n; ++j) {
+      EXPECT_GE(waypoints[k][j], scene.robot.limits[static_cast<std::size_t>(j)].lower);
+      EXPECT_LE(waypoints[k][j], scene.robot.limits[static_cast<std::size_t>(j)].upper);
+    }
     if (hold.held[k]) {
-      EXPECT_LT(rotation_angle(tool, held), 1e-9) << "waypoint " << k;
-      // Only the wrist moved, within its limits.
-      EXPECT_EQ(waypoints[k].head(n - 3), planned.waypoints[k].head(n - 3)) << "waypoint " << k;
-      for (int j = n - 3; j < n; ++j) {
-        EXPECT_GE(waypoints[k][j], scene.robot.limits[static_cast<std::size_t>(j)].lower);
-        EXPECT_LE(waypoints[k][j], scene.robot.limits[static_cast<std::size_t>(j)].upper);
-      }
+      EXPECT_LT(deviation, 1e-9) << "waypoint " << k;
     } else {
-      changed_elsewhere += waypoints[k] != planned.waypoints[k];
+      EXPECT_LE(deviation, planned_deviation + 1e-9) << "waypoint " << k;
+      turned_part_way += deviation < planned_deviation - 1e-3;
     }
   }
-  EXPECT_EQ(changed_elsewhere, 0);
+  // Where the held rotation is refused, the tool still turns part of the way somewhere.
+  EXPECT_GT(turned_part_way, 0) << sample;
   KinematicsWorkspace ws(scene.robot);
   for (std::size_t k = 0; k + 1 < waypoints.size(); ++k) {
     const MotionCheck check = check_motion(scene, ws, waypoints[k], waypoints[k + 1]);

@@ -112,6 +112,8 @@ struct PathResult {
   int motion_samples = 0;                 ///< configurations measured on the final segments (certify_motion)
   int orientation_held = -1;              ///< waypoints with the held tool rotation (-1: none was asked for)
   int orientation_inner = 0;              ///< waypoints between the start and the goal
+  double orientation_deviation = 0.0;     ///< mean over those of the angle to the held rotation, radians
+  double orientation_planned_deviation = 0.0;  ///< the same before the wrist was turned
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
 
