@@ -75,21 +75,28 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
     const MotionCheck check = certify_motion(scene, ws, a, b, motion);
     return check.valid ? check.min_clearance : -std::numeric_limits<double>::infinity();
   };
+  // A changed waypoint with the clearance of its segment to the next one (as planned).
+  struct Change {
+    Eigen::VectorXd q;
+    double outgoing = 0.0;
+  };
+  // The segment into waypoint k as it stands (its predecessor already decided).
+  double incoming = clearance(waypoints[0], waypoints[1]);
   for (std::size_t k = 1; k + 1 < waypoints.size(); ++k) {
     // The change may not bring the robot closer to the obstacles than the planned motion, or
     // than keep_clearance when that is less.
-    const double planned = std::min(clearance(waypoints[k - 1], waypoints[k]), clearance(waypoints[k], waypoints[k + 1]));
-    const double floor = std::min(planned, options.keep_clearance);
+    const double outgoing = clearance(waypoints[k], waypoints[k + 1]);
+    const double floor = std::min({incoming, outgoing, options.keep_clearance});
     // The first wrist setting for `target` whose two segments keep that, if any.
-    const auto acceptable = [&](const Eigen::Matrix3d& target) -> std::optional<Eigen::VectorXd> {
-      for (const Eigen::VectorXd& candidate : oriented_candidates(chain, ws, waypoints[k], waypoints[k - 1], target)) {
-        if (clearance(waypoints[k - 1], candidate) >= floor && clearance(candidate, waypoints[k + 1]) >= floor) {
-          return candidate;
-        }
+    const auto acceptable = [&](const Eigen::Matrix3d& target) -> std::optional<Change> {
+      for (Eigen::VectorXd& candidate : oriented_candidates(chain, ws, waypoints[k], waypoints[k - 1], target)) {
+        if (!(clearance(waypoints[k - 1], candidate) >= floor)) continue;
+        const double next = clearance(candidate, waypoints[k + 1]);
+        if (next >= floor) return Change{std::move(candidate), next};
       }
       return std::nullopt;
     };
-    std::optional<Eigen::VectorXd> changed = acceptable(rotation);
+    std::optional<Change> changed = acceptable(rotation);
     hold.held[k] = changed.has_value();
     if (!changed) {
       // Turned towards it as far as the obstacles allow: bisection on the fraction of the turn
@@ -98,7 +105,7 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
       double lower = 0.0, upper = 1.0;
       for (int i = 0; i < options.bisections; ++i) {
         const double middle = 0.5 * (lower + upper);
-        if (std::optional<Eigen::VectorXd> partial = acceptable(from.slerp(middle, to).toRotationMatrix())) {
+        if (std::optional<Change> partial = acceptable(from.slerp(middle, to).toRotationMatrix())) {
           lower = middle;
           changed = std::move(partial);
         } else {
@@ -106,7 +113,8 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
         }
       }
     }
-    if (changed) waypoints[k] = std::move(*changed);
+    if (changed) waypoints[k] = std::move(changed->q);
+    incoming = changed ? changed->outgoing : outgoing;
     hold.held_count += hold.held[k];
     hold.deviation[k] = rotation_angle(tool_pose(chain, waypoints[k]).linear(), rotation);
   }
