@@ -29,6 +29,8 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   double timeout = 0.0;  ///< seconds; 0: unlimited
   std::string hold_orientation;  ///< goal, start or R,P,Y in degrees; empty: none
+  int pull_joint = 0;            ///< 1..n: the joint that pulls the arm back first; 0: none (the slide alone)
+  double pull_step_deg = PathOptions{}.pull_joint_step * 180.0 / M_PI;
 };
 
 /// The tool rotation `--hold-orientation` names: the goal's, the start's, or roll,pitch,yaw in degrees.
@@ -76,6 +78,18 @@ int run_plan(const PlanOptions& options) {
   plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
   plan.deadline = deadline_after(options.timeout);
   if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
+  if (options.pull_joint != 0) {
+    if (options.method != PathMethod::pull_back) {
+      throw InputError("command line", 0, "--pull-joint", "a pulling joint needs --method pull-back");
+    }
+    if (options.pull_joint < 1 || options.pull_joint > scene.robot.dof()) {
+      throw InputError(scene.source, 0, "robot.joints",
+                       "--pull-joint " + std::to_string(options.pull_joint) + " is not a joint of the robot (J1..J" +
+                           std::to_string(scene.robot.dof()) + ")");
+    }
+    plan.pull_joint = options.pull_joint;
+    plan.pull_joint_step = options.pull_step_deg * M_PI / 180.0;
+  }
   PathResult path;
   try {
     path = plan_path(scene, plan);
@@ -113,6 +127,12 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--csv", options->csv, "write t,q1..qn (seconds, radians) to this file");
   plan->add_option("--render", options->render, "write path_sheet.png and a video into this folder");
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--pull-joint", options->pull_joint,
+                   "joint J (before the first wall) that pulls the arm back first, as in the paper: it turns step "
+                   "by step while the rest of the arm follows, until turning it retracts the arm no more; then the "
+                   "slide goes on (default: no single joint, every joint before the first wall feeds the slide)");
+  plan->add_option("--pull-step", options->pull_step_deg, "degrees the pulling joint turns per step (default 1)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--max-velocity", options->max_velocity, "rad/s of every joint for the time stamps (default: the scene's solver.velocity in deg/s, "
                    "else 1 rad/s)")

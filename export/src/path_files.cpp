@@ -36,6 +36,12 @@ std::string path_json(const Scene& scene, const PathResult& path) {
     doc["stats"]["orientation_mean_deviation_deg"] = path.orientation_deviation * 180.0 / M_PI;
     doc["stats"]["orientation_planned_mean_deviation_deg"] = path.orientation_planned_deviation * 180.0 / M_PI;
   }
+  if (path.pull_joint > 0) {
+    doc["stats"]["pull_joint"] = path.pull_joint;
+    doc["stats"]["pull_joint_retraction"] = path.pull_joint_retraction;
+    doc["stats"]["pull_joint_steps"] = path.pull_joint_waypoints;
+    doc["stats"]["pull_joint_stop"] = path.pull_joint_stop;
+  }
   if (!scene.meshes.empty()) {
     doc["mesh_clearance"] =
         std::isfinite(path.mesh_clearance) ? nlohmann::json(path.mesh_clearance) : nlohmann::json(nullptr);
@@ -77,6 +83,10 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
         << " waypoints between the start and the goal; elsewhere turned towards it as far as the obstacles allow: "
         << "mean deviation " << path.orientation_deviation * 180.0 / M_PI << " deg ("
         << path.orientation_planned_deviation * 180.0 / M_PI << " deg as planned)\n";
+  }
+  if (path.pull_joint > 0) {
+    out << "  J" << path.pull_joint << " pulled " << path.pull_joint_retraction << " m of the retraction in "
+        << path.pull_joint_waypoints << " steps, the slide the rest (it stopped: " << path.pull_joint_stop << ")\n";
   }
   out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
       << " s (trapezoidal per segment, stopping at each waypoint)\n";

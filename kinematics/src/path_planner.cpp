@@ -214,6 +214,7 @@ class Planner {
     out.push_back(goal);
     Eigen::VectorXd q = goal;
     double d = 0.0, h = options_.step;
+    if (options_.pull_joint > 0) pull_by_joint(reference, body, lock, start, total, q, d, out);
     while (d < total - 1e-12) {
       report("pulling back, " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
       if (out_of_time()) return false;
@@ -246,6 +247,92 @@ class Planner {
       }
     }
     return true;
+  }
+
+  /// The pulling joint's share of the retraction (PathOptions::pull_joint), from (q, d): the joint
+  /// turns towards its start angle and is held there while the rest of the arm follows, at the
+  /// retraction the rest follows with the least cost (golden-section search over d). Appends the
+  /// waypoints and advances q and d; sets pulled_ and pull_stop_.
+  void pull_by_joint(const Polyline& reference, const std::vector<BodyPoint>& body, double lock,
+                     const Eigen::VectorXd& start, double total, Eigen::VectorXd& q, double& d,
+                     std::vector<Eigen::VectorXd>& out) {
+    const int j = options_.pull_joint - 1;
+    if (j < 0 || j >= q.size()) throw std::invalid_argument("pull_joint " + std::to_string(options_.pull_joint) + " is not a joint");
+    if (joint_arc_[static_cast<std::size_t>(j)] >= first_arc_) {
+      pull_stop_ = "it is not before the first wall";
+      return;
+    }
+    held_joint_ = j;
+    constexpr double kGolden = 0.6180339887498949;
+    constexpr double kLeastGain = 1e-4;  // metres of retraction a step must gain
+    double turn = options_.pull_joint_step;
+    // It turns towards its start angle, or (when that retracts nothing at the first step) the
+    // other way, up to its limit.
+    const JointLimit& limit = scene_.robot.limits[static_cast<std::size_t>(j)];
+    double sign = start[j] >= q[j] ? 1.0 : -1.0;
+    bool sign_known = false;
+    std::string why;
+    while (d < total - 1e-12) {
+      report("pulling back by J" + std::to_string(j + 1) + ", " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
+      if (out_of_time()) break;
+      const double end = sign > 0.0 ? (start[j] > q[j] ? start[j] : limit.upper) : (start[j] < q[j] ? start[j] : limit.lower);
+      if (std::abs(end - q[j]) < 1e-9) {
+        why = end == start[j] ? "it reached its start angle" : "it reached its limit";
+        break;
+      }
+      Eigen::VectorXd turned = q;
+      turned[j] += std::clamp(end - q[j], -turn, turn);
+      const auto follow = [&](double retraction, Eigen::VectorXd& x) {
+        x = turned;
+        return track(reference, body, lock, start, retraction, x, options_.start_pull, options_.previous_pull);
+      };
+      double a = d, b = std::min(total, d + 2.0 * options_.step);
+      double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
+      Eigen::VectorXd q1, q2;
+      double f1 = follow(x1, q1), f2 = follow(x2, q2);
+      for (int iteration = 0; iteration < 12; ++iteration) {
+        if (f1 < f2) {
+          b = x2, x2 = x1, f2 = f1, q2 = q1;
+          x1 = b - kGolden * (b - a);
+          f1 = follow(x1, q1);
+        } else {
+          a = x1, x1 = x2, f1 = f2, q1 = q2;
+          x2 = a + kGolden * (b - a);
+          f2 = follow(x2, q2);
+        }
+      }
+      const double reached = f1 < f2 ? x1 : x2;
+      const Eigen::VectorXd& next = f1 < f2 ? q1 : q2;
+      bool accepted = false;
+      if (reached - d < kLeastGain) {
+        why = "turning it further retracts the arm no more";
+        if (!sign_known) {
+          sign = -sign;
+          sign_known = true;
+          continue;
+        }
+      } else if (const double lag = opening_lag(reference, reached, next); lag > options_.max_lag) {
+        why = "the body would lag " + std::to_string(lag) + " m behind its track in " + scene_.obstacles[lag_obstacle_].name;
+      } else if (const MotionCheck check = proofs_.certify(scene_, ws_, next, q, search_motion_); !check.valid) {
+        why = check.problem;
+      } else {
+        accepted = true;
+      }
+      if (accepted) {
+        sign_known = true;
+        out.push_back(next);
+        q = next;
+        pulled_ += reached - d;
+        ++pulled_steps_;
+        d = reached;
+        turn = std::min(options_.pull_joint_step, 1.5 * turn);
+        continue;
+      }
+      turn *= 0.5;
+      if (turn < options_.pull_joint_step / 16.0) break;
+    }
+    pull_stop_ = why.empty() ? "the arm is back through every wall" : why;
+    held_joint_ = -1;
   }
 
   /// From q towards `target` along the straight joint-space line, each point pushed off the
@@ -322,6 +409,10 @@ class Planner {
   }
 
   std::string stuck() const { return stuck_; }
+  /// Metres of retraction the pulling joint drove, and why it stopped (pull_by_joint()).
+  double pulled() const { return pulled_; }
+  int pulled_steps() const { return pulled_steps_; }
+  std::string pull_stop() const { return pull_stop_; }
   /// Whether the deadline stopped the planner, and what it was doing then.
   bool expired() const { return expired_; }
   std::string phase() const { return phase_; }
@@ -541,8 +632,9 @@ class Planner {
     return -A.ldlt().solve(b);
   }
 
-  /// Levenberg-Marquardt on the body-following least squares at retraction d, from q.
-  void track(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
+  /// Levenberg-Marquardt on the body-following least squares at retraction d, from q (the held
+  /// joint stays where it is); returns the cost reached.
+  double track(const Polyline& reference, const std::vector<BodyPoint>& body, double lock, const Eigen::VectorXd& start,
              double d, Eigen::VectorXd& q, double start_pull, double previous_pull) {
     const int n = scene_.robot.dof();
     const Eigen::VectorXd previous = q;
@@ -560,7 +652,7 @@ class Planner {
       // A joint at a limit that the step would push beyond it is held (a bound-constrained step).
       for (int j = 0; j < n; ++j) {
         const JointLimit& l = scene_.robot.limits[static_cast<std::size_t>(j)];
-        if ((q[j] <= l.lower + 1e-12 && g[j] > 0.0) || (q[j] >= l.upper - 1e-12 && g[j] < 0.0)) {
+        if (j == held_joint_ || (q[j] <= l.lower + 1e-12 && g[j] > 0.0) || (q[j] >= l.upper - 1e-12 && g[j] < 0.0)) {
           A.row(j).setZero();
           A.col(j).setZero();
           A(j, j) = 1.0;
@@ -583,6 +675,7 @@ class Planner {
         lambda *= 4.0;
       }
     }
+    return f;
   }
 
   std::string describe_stuck(const Polyline& reference, double d, const Eigen::VectorXd& q,
@@ -633,7 +726,10 @@ class Planner {
   Vec3 window_point_ = Vec3::Zero();
   std::vector<double> joint_arc_;  ///< arc length from J1 of joint J(j+1), j = 0..n-1
   Eigen::VectorXd pull_;           ///< per-joint weight of the pull towards the start
-  std::string stuck_, last_problem_, phase_;
+  std::string stuck_, last_problem_, phase_, pull_stop_;
+  int held_joint_ = -1;            ///< 0-based joint that track() keeps where it is (-1: none)
+  double pulled_ = 0.0;            ///< metres of retraction the pulling joint drove
+  int pulled_steps_ = 0;           ///< in that many steps
   bool expired_ = false;
 
   bool out_of_time() {
@@ -892,6 +988,12 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     } else {
       result.failure = "no middle configurations connect the start to the goal: " + m.failure;
     }
+  }
+  if (options.method == PathMethod::pull_back && options.pull_joint > 0) {
+    result.pull_joint = options.pull_joint;
+    result.pull_joint_retraction = planner.pulled();
+    result.pull_joint_stop = planner.pull_stop();
+    result.pull_joint_waypoints = planner.pulled_steps();
   }
   if (planner.expired()) {
     result.status = PathStatus::expired;

@@ -30,12 +30,12 @@ Scene load_sample(const char* name) {
   return load_scene(std::string(RRSIM_SOURCE_DIR) + "/samples/" + name + ".yaml");
 }
 
-void expect_valid_path(const Scene& scene, PathMethod method) {
-  PathOptions options;
-  options.method = method;
+/// Plans with `options` and checks the path; returns it (empty when planning failed).
+PathResult expect_valid_path(const Scene& scene, const PathOptions& options) {
   const PathResult path = plan_path(scene, options);
-  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
-  ASSERT_GE(path.waypoints.size(), 2u);
+  EXPECT_EQ(path.status, PathStatus::found) << path.failure;
+  EXPECT_GE(path.waypoints.size(), 2u);
+  if (path.status != PathStatus::found || path.waypoints.size() < 2) return {};
   EXPECT_EQ(path.waypoints.front(), *scene.start);
   KinematicsWorkspace ws(scene.robot);
   const ValidityReport goal = check_configuration(scene, ws, path.waypoints.back());
@@ -51,7 +51,8 @@ void expect_valid_path(const Scene& scene, PathMethod method) {
   // a millimetre (a link moves at most 0.5 mm to the nearest sample).
   EXPECT_GE(path.min_clearance, min_clearance - 0.5e-3);
   EXPECT_GE(path.min_clearance, scene.solver.margin);
-  ASSERT_EQ(path.t.size(), path.waypoints.size());
+  EXPECT_EQ(path.t.size(), path.waypoints.size());
+  if (path.t.size() != path.waypoints.size()) return path;
   EXPECT_EQ(path.t.front(), 0.0);
   for (std::size_t k = 1; k < path.t.size(); ++k) EXPECT_GE(path.t[k], path.t[k - 1]);
   for (const NamedObstacle& o : scene.obstacles) {
@@ -62,6 +63,13 @@ void expect_valid_path(const Scene& scene, PathMethod method) {
     EXPECT_TRUE(passed) << "no event for " << o.name;
   }
   for (const PathEvent& e : path.events) EXPECT_LT(e.index, path.waypoints.size());
+  return path;
+}
+
+void expect_valid_path(const Scene& scene, PathMethod method) {
+  PathOptions options;
+  options.method = method;
+  expect_valid_path(scene, options);
 }
 
 void expect_valid_path(const char* name, PathMethod method) {
@@ -85,6 +93,44 @@ TEST(PathPlanner, PullBackOnGeneratedScenes) {
     ASSERT_TRUE(generated.scene.start.has_value());
     expect_valid_path(generated.scene, PathMethod::pull_back);
   }
+}
+
+// The paper's pulling joint: on paper12, J3 (before wall1) turns step by step while the rest of
+// the arm follows. Its steps are the waypoints just before the goal: in each, J3 turns the same
+// way by at most the step. Then the slide brings the arm out, and the path is valid.
+TEST(PathPlanner, PullingJointDrivesTheFirstPartOfTheRetraction) {
+  const Scene scene = load_sample("paper12");
+  PathOptions options;
+  options.pull_joint = 3;
+  const PathResult path = expect_valid_path(scene, options);
+  ASSERT_EQ(path.pull_joint, 3);
+  EXPECT_GT(path.pull_joint_retraction, 0.1) << path.pull_joint_stop;
+  ASSERT_GE(path.pull_joint_waypoints, 10);
+  ASSERT_LT(static_cast<std::size_t>(path.pull_joint_waypoints), path.waypoints.size());
+  const std::size_t goal = path.waypoints.size() - 1;
+  double sign = 0.0;
+  for (std::size_t k = goal - static_cast<std::size_t>(path.pull_joint_waypoints); k < goal; ++k) {
+    // In retraction order, from waypoint k + 1 to k.
+    const double turn = path.waypoints[k][2] - path.waypoints[k + 1][2];
+    EXPECT_LE(std::abs(turn), options.pull_joint_step + 1e-12) << "step into waypoint " << k;
+    EXPECT_GT(std::abs(turn), 0.0) << "step into waypoint " << k;
+    if (sign == 0.0) sign = turn > 0.0 ? 1.0 : -1.0;
+    EXPECT_GT(sign * turn, 0.0) << "J3 turned back at waypoint " << k;
+  }
+}
+
+// A joint beyond the first wall cannot pull: the planner says so and plans as it does by default.
+TEST(PathPlanner, JointBeyondTheFirstWallDoesNotPull) {
+  const Scene scene = load_sample("paper12");
+  PathOptions options;
+  options.pull_joint = 12;
+  const PathResult path = plan_path(scene, options);
+  const PathResult by_default = plan_path(scene);
+  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+  EXPECT_EQ(path.pull_joint_stop, "it is not before the first wall");
+  EXPECT_EQ(path.pull_joint_retraction, 0.0);
+  EXPECT_EQ(path.pull_joint_waypoints, 0);
+  EXPECT_EQ(path.waypoints, by_default.waypoints);
 }
 
 // The final proof may take a segment's proof from the search (the very same certify_motion call):

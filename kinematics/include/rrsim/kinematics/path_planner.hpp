@@ -20,6 +20,14 @@
 ///   clear of every obstacle and of the other links, heavily weighted.
 ///   A step whose segment certify_motion() (motion_certificate.hpp) does not prove is halved. When the tool tip is back on the
 ///   base's side of the first wall, the arm connects to the start (below). Returned reversed.
+///   Pulling joint (PathOptions::pull_joint, the paper's "move one joint before the first
+///   obstacle"): by default no single joint pulls; every joint before the first wall feeds the
+///   slide. With pull_joint = j, the retraction begins with joint j turning towards its start
+///   angle by pull_joint_step per step, held there, while the rest of the arm follows: the step's
+///   retraction d is the one the others follow with the least cost (a golden-section search over
+///   d, each trial a damped Gauss-Newton solve with joint j held). When turning j retracts the arm
+///   no further (it reached its start angle, the step gains under 0.1 mm, or its motion is not
+///   proven), the slide takes over from there as by default.
 /// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
@@ -72,6 +80,8 @@ struct PathOptions {
   double previous_pull = 0.03;  ///< metres per radian: every joint's pull towards the last waypoint
   double contact_gap = 0.004;   ///< metres of clearance the one-sided contact rows keep while pulling back
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
+  int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; 0: none, the slide alone
+  double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps
   bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
   int max_depth = 8;            ///< of the connection's subdivision
@@ -114,6 +124,10 @@ struct PathResult {
   int orientation_inner = 0;              ///< waypoints between the start and the goal
   double orientation_deviation = 0.0;     ///< mean over those of the angle to the held rotation, radians
   double orientation_planned_deviation = 0.0;  ///< the same before the wrist was turned
+  int pull_joint = 0;                     ///< the joint that pulled (PathOptions::pull_joint), 0: none
+  double pull_joint_retraction = 0.0;     ///< metres of retraction it drove before the slide took over
+  int pull_joint_waypoints = 0;           ///< its steps: the waypoints just before the goal
+  std::string pull_joint_stop;            ///< why it stopped pulling
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
 
