@@ -10,6 +10,7 @@
 #include "rrsim/import/input_error.hpp"
 #include "rrsim/import/scene_loader.hpp"
 
+#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -29,7 +30,7 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   double timeout = 0.0;  ///< seconds; 0: unlimited
   std::string hold_orientation;  ///< goal, start or R,P,Y in degrees; empty: none
-  int pull_joint = 0;            ///< 1..n: the joint that pulls the arm back first; 0: none (the slide alone)
+  std::string pull_joint;        ///< J (1..n) or auto: the joint that pulls the arm back first; empty: none (the slide alone)
   double pull_step_deg = PathOptions{}.pull_joint_step * 180.0 / M_PI;
 };
 
@@ -44,6 +45,18 @@ Eigen::Matrix3d held_rotation(const Scene& scene, const std::string& choice) {
   if (choice == "start") return tool_pose(scene.robot, *scene.start).linear();
   // Otherwise roll,pitch,yaw in degrees (parse_degrees names the option when it is not that).
   return rpy_to_rotation(parse_degrees(choice, 3, "--hold-orientation (goal, start or roll,pitch,yaw)"));
+}
+
+/// The joint `--pull-joint` names: J in 1..n, or auto (-1, PathOptions::pull_joint).
+int pulling_joint(const Scene& scene, const std::string& choice) {
+  if (choice == "auto") return -1;
+  int joint = 0;
+  const auto [end, error] = std::from_chars(choice.data(), choice.data() + choice.size(), joint);
+  if (error != std::errc() || end != choice.data() + choice.size() || joint < 1 || joint > scene.robot.dof()) {
+    throw InputError(scene.source, 0, "robot.joints",
+                     "--pull-joint " + choice + " is not auto or a joint of the robot (J1..J" + std::to_string(scene.robot.dof()) + ")");
+  }
+  return joint;
 }
 
 void render_path(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
@@ -78,16 +91,11 @@ int run_plan(const PlanOptions& options) {
   plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
   plan.deadline = deadline_after(options.timeout);
   if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
-  if (options.pull_joint != 0) {
+  if (!options.pull_joint.empty()) {
     if (options.method != PathMethod::pull_back) {
       throw InputError("command line", 0, "--pull-joint", "a pulling joint needs --method pull-back");
     }
-    if (options.pull_joint < 1 || options.pull_joint > scene.robot.dof()) {
-      throw InputError(scene.source, 0, "robot.joints",
-                       "--pull-joint " + std::to_string(options.pull_joint) + " is not a joint of the robot (J1..J" +
-                           std::to_string(scene.robot.dof()) + ")");
-    }
-    plan.pull_joint = options.pull_joint;
+    plan.pull_joint = pulling_joint(scene, options.pull_joint);
     plan.pull_joint_step = options.pull_step_deg * M_PI / 180.0;
   }
   PathResult path;
@@ -129,9 +137,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--pull-joint", options->pull_joint,
-                   "joint J (before the first wall) that pulls the arm back first, as in the paper: it turns step "
-                   "by step while the rest of the arm follows, until turning it retracts the arm no more; then the "
-                   "slide goes on (default: no single joint, every joint before the first wall feeds the slide)");
+                   "joint J (before the first wall) that pulls the arm back first, as in the paper, or auto (the one "
+                   "whose first turn retracts the arm furthest): it turns step by step while the rest of the arm "
+                   "follows, until turning it retracts the arm no more; then the slide goes on (default: no single "
+                   "joint, every joint before the first wall feeds the slide)");
   plan->add_option("--pull-step", options->pull_step_deg, "degrees the pulling joint turns per step (default 1)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--max-velocity", options->max_velocity, "rad/s of every joint for the time stamps (default: the scene's solver.velocity in deg/s, "

@@ -36,7 +36,7 @@ std::string path_json(const Scene& scene, const PathResult& path) {
     doc["stats"]["orientation_mean_deviation_deg"] = path.orientation_deviation * 180.0 / M_PI;
     doc["stats"]["orientation_planned_mean_deviation_deg"] = path.orientation_planned_deviation * 180.0 / M_PI;
   }
-  if (path.pull_joint > 0) {
+  if (!path.pull_joint_stop.empty()) {
     doc["stats"]["pull_joint"] = path.pull_joint;
     doc["stats"]["pull_joint_retraction"] = path.pull_joint_retraction;
     doc["stats"]["pull_joint_steps"] = path.pull_joint_waypoints;
@@ -84,7 +84,9 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
         << "mean deviation " << path.orientation_deviation * 180.0 / M_PI << " deg ("
         << path.orientation_planned_deviation * 180.0 / M_PI << " deg as planned)\n";
   }
-  if (path.pull_joint > 0) {
+  if (!path.pull_joint_stop.empty() && path.pull_joint == 0) {
+    out << "  no joint pulled: " << path.pull_joint_stop << "\n";
+  } else if (!path.pull_joint_stop.empty()) {
     out << "  J" << path.pull_joint << " pulled " << path.pull_joint_retraction << " m of the retraction in "
         << path.pull_joint_waypoints << " steps, the slide the rest (it stopped: " << path.pull_joint_stop << ")\n";
   }

@@ -214,7 +214,7 @@ class Planner {
     out.push_back(goal);
     Eigen::VectorXd q = goal;
     double d = 0.0, h = options_.step;
-    if (options_.pull_joint > 0) pull_by_joint(reference, body, lock, start, total, q, d, out);
+    if (options_.pull_joint != 0) pull_by_joint(reference, body, lock, start, total, q, d, out);
     while (d < total - 1e-12) {
       report("pulling back, " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
       if (out_of_time()) return false;
@@ -249,60 +249,98 @@ class Planner {
     return true;
   }
 
+  /// The retraction the arm follows best with joint held_joint_ held at turned[held_joint_]: a
+  /// golden-section search over d in [from, from + 2 step] (each trial a track() from `turned`);
+  /// the configuration reached there into `reached_q`.
+  double followed_retraction(const Polyline& reference, const std::vector<BodyPoint>& body, double lock,
+                             const Eigen::VectorXd& start, double total, const Eigen::VectorXd& turned, double from,
+                             Eigen::VectorXd& reached_q) {
+    constexpr double kGolden = 0.6180339887498949;
+    const auto follow = [&](double retraction, Eigen::VectorXd& x) {
+      x = turned;
+      return track(reference, body, lock, start, retraction, x, options_.start_pull, options_.previous_pull);
+    };
+    double a = from, b = std::min(total, from + 2.0 * options_.step);
+    double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
+    Eigen::VectorXd q1, q2;
+    double f1 = follow(x1, q1), f2 = follow(x2, q2);
+    for (int iteration = 0; iteration < 12; ++iteration) {
+      if (f1 < f2) {
+        b = x2, x2 = x1, f2 = f1, q2 = q1;
+        x1 = b - kGolden * (b - a);
+        f1 = follow(x1, q1);
+      } else {
+        a = x1, x1 = x2, f1 = f2, q1 = q2;
+        x2 = a + kGolden * (b - a);
+        f2 = follow(x2, q2);
+      }
+    }
+    reached_q = f1 < f2 ? q1 : q2;
+    return f1 < f2 ? x1 : x2;
+  }
+
+  /// q with joint j turned by at most `turn` towards `sign`: to its start angle when that lies
+  /// that way, else to its limit.
+  Eigen::VectorXd turned_joint(const Eigen::VectorXd& q, const Eigen::VectorXd& start, int j, double sign, double turn) const {
+    const JointLimit& limit = scene_.robot.limits[static_cast<std::size_t>(j)];
+    const double end = sign > 0.0 ? (start[j] > q[j] ? start[j] : limit.upper) : (start[j] < q[j] ? start[j] : limit.lower);
+    Eigen::VectorXd turned = q;
+    turned[j] += std::clamp(end - q[j], -turn, turn);
+    return turned;
+  }
+
   /// The pulling joint's share of the retraction (PathOptions::pull_joint), from (q, d): the joint
-  /// turns towards its start angle and is held there while the rest of the arm follows, at the
-  /// retraction the rest follows with the least cost (golden-section search over d). Appends the
-  /// waypoints and advances q and d; sets pulled_ and pull_stop_.
+  /// turns (towards its start angle when that retracts the arm, else the other way) and is held
+  /// there while the rest of the arm follows, at the retraction it follows best. With pull_joint
+  /// -1 the joint before the first wall whose first turn retracts the arm furthest pulls. Appends
+  /// the waypoints and advances q and d; sets pulling_joint_, pulled_ and pull_stop_.
   void pull_by_joint(const Polyline& reference, const std::vector<BodyPoint>& body, double lock,
                      const Eigen::VectorXd& start, double total, Eigen::VectorXd& q, double& d,
                      std::vector<Eigen::VectorXd>& out) {
-    const int j = options_.pull_joint - 1;
-    if (j < 0 || j >= q.size()) throw std::invalid_argument("pull_joint " + std::to_string(options_.pull_joint) + " is not a joint");
-    if (joint_arc_[static_cast<std::size_t>(j)] >= first_arc_) {
+    constexpr double kLeastGain = 1e-4;  // metres of retraction a step must gain
+    const int n = static_cast<int>(q.size());
+    if (options_.pull_joint < -1 || options_.pull_joint == 0 || options_.pull_joint > n) {
+      throw std::invalid_argument("pull_joint " + std::to_string(options_.pull_joint) + " is not a joint");
+    }
+    const auto before_first_wall = [&](int j) { return joint_arc_[static_cast<std::size_t>(j)] < first_arc_; };
+    int j = options_.pull_joint - 1;
+    double sign = 0.0;  // 0: not known yet
+    Eigen::VectorXd reached_q;
+    if (options_.pull_joint < 0) {
+      double best = kLeastGain;
+      for (int candidate = 0; candidate < n && before_first_wall(candidate); ++candidate) {
+        held_joint_ = candidate;
+        for (const double way : {1.0, -1.0}) {
+          const Eigen::VectorXd turned = turned_joint(q, start, candidate, way, options_.pull_joint_step);
+          if (turned[candidate] == q[candidate]) continue;
+          const double gain = followed_retraction(reference, body, lock, start, total, turned, d, reached_q) - d;
+          if (gain > best) best = gain, j = candidate, sign = way;
+        }
+      }
+      held_joint_ = -1;
+      if (j < 0) {
+        pull_stop_ = "no joint before the first wall retracts the arm";
+        return;
+      }
+    } else if (!before_first_wall(j)) {
       pull_stop_ = "it is not before the first wall";
       return;
     }
+    pulling_joint_ = j + 1;
     held_joint_ = j;
-    constexpr double kGolden = 0.6180339887498949;
-    constexpr double kLeastGain = 1e-4;  // metres of retraction a step must gain
+    bool sign_known = sign != 0.0;
+    if (!sign_known) sign = start[j] >= q[j] ? 1.0 : -1.0;
     double turn = options_.pull_joint_step;
-    // It turns towards its start angle, or (when that retracts nothing at the first step) the
-    // other way, up to its limit.
-    const JointLimit& limit = scene_.robot.limits[static_cast<std::size_t>(j)];
-    double sign = start[j] >= q[j] ? 1.0 : -1.0;
-    bool sign_known = false;
     std::string why;
     while (d < total - 1e-12) {
       report("pulling back by J" + std::to_string(j + 1) + ", " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
       if (out_of_time()) break;
-      const double end = sign > 0.0 ? (start[j] > q[j] ? start[j] : limit.upper) : (start[j] < q[j] ? start[j] : limit.lower);
-      if (std::abs(end - q[j]) < 1e-9) {
-        why = end == start[j] ? "it reached its start angle" : "it reached its limit";
+      const Eigen::VectorXd turned = turned_joint(q, start, j, sign, turn);
+      if (turned[j] == q[j]) {
+        why = q[j] == start[j] ? "it reached its start angle" : "it reached its limit";
         break;
       }
-      Eigen::VectorXd turned = q;
-      turned[j] += std::clamp(end - q[j], -turn, turn);
-      const auto follow = [&](double retraction, Eigen::VectorXd& x) {
-        x = turned;
-        return track(reference, body, lock, start, retraction, x, options_.start_pull, options_.previous_pull);
-      };
-      double a = d, b = std::min(total, d + 2.0 * options_.step);
-      double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
-      Eigen::VectorXd q1, q2;
-      double f1 = follow(x1, q1), f2 = follow(x2, q2);
-      for (int iteration = 0; iteration < 12; ++iteration) {
-        if (f1 < f2) {
-          b = x2, x2 = x1, f2 = f1, q2 = q1;
-          x1 = b - kGolden * (b - a);
-          f1 = follow(x1, q1);
-        } else {
-          a = x1, x1 = x2, f1 = f2, q1 = q2;
-          x2 = a + kGolden * (b - a);
-          f2 = follow(x2, q2);
-        }
-      }
-      const double reached = f1 < f2 ? x1 : x2;
-      const Eigen::VectorXd& next = f1 < f2 ? q1 : q2;
+      const double reached = followed_retraction(reference, body, lock, start, total, turned, d, reached_q);
       bool accepted = false;
       if (reached - d < kLeastGain) {
         why = "turning it further retracts the arm no more";
@@ -311,17 +349,17 @@ class Planner {
           sign_known = true;
           continue;
         }
-      } else if (const double lag = opening_lag(reference, reached, next); lag > options_.max_lag) {
+      } else if (const double lag = opening_lag(reference, reached, reached_q); lag > options_.max_lag) {
         why = "the body would lag " + std::to_string(lag) + " m behind its track in " + scene_.obstacles[lag_obstacle_].name;
-      } else if (const MotionCheck check = proofs_.certify(scene_, ws_, next, q, search_motion_); !check.valid) {
+      } else if (const MotionCheck check = proofs_.certify(scene_, ws_, reached_q, q, search_motion_); !check.valid) {
         why = check.problem;
       } else {
         accepted = true;
       }
       if (accepted) {
         sign_known = true;
-        out.push_back(next);
-        q = next;
+        out.push_back(reached_q);
+        q = reached_q;
         pulled_ += reached - d;
         ++pulled_steps_;
         d = reached;
@@ -411,6 +449,7 @@ class Planner {
   std::string stuck() const { return stuck_; }
   /// Metres of retraction the pulling joint drove, and why it stopped (pull_by_joint()).
   double pulled() const { return pulled_; }
+  int pulling_joint() const { return pulling_joint_; }
   int pulled_steps() const { return pulled_steps_; }
   std::string pull_stop() const { return pull_stop_; }
   /// Whether the deadline stopped the planner, and what it was doing then.
@@ -728,6 +767,7 @@ class Planner {
   Eigen::VectorXd pull_;           ///< per-joint weight of the pull towards the start
   std::string stuck_, last_problem_, phase_, pull_stop_;
   int held_joint_ = -1;            ///< 0-based joint that track() keeps where it is (-1: none)
+  int pulling_joint_ = 0;          ///< 1-based joint that pulled (0: none)
   double pulled_ = 0.0;            ///< metres of retraction the pulling joint drove
   int pulled_steps_ = 0;           ///< in that many steps
   bool expired_ = false;
@@ -989,8 +1029,8 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.failure = "no middle configurations connect the start to the goal: " + m.failure;
     }
   }
-  if (options.method == PathMethod::pull_back && options.pull_joint > 0) {
-    result.pull_joint = options.pull_joint;
+  if (options.method == PathMethod::pull_back && options.pull_joint != 0) {
+    result.pull_joint = planner.pulling_joint() > 0 ? planner.pulling_joint() : std::max(options.pull_joint, 0);
     result.pull_joint_retraction = planner.pulled();
     result.pull_joint_stop = planner.pull_stop();
     result.pull_joint_waypoints = planner.pulled_steps();

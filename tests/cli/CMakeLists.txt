@@ -91,11 +91,11 @@ add_test(NAME cli.plan_passes_rrcheck.paper12_hold_orientation
                  --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
                  --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --hold-orientation goal)
 set_tests_properties(cli.plan_passes_rrcheck.paper12_hold_orientation PROPERTIES TIMEOUT 300)
-# A path whose retraction J3 pulls first, as in the paper.
+# A path whose retraction a joint pulls first, as in the paper (the one chosen automatically).
 add_test(NAME cli.plan_passes_rrcheck.paper12_pull_joint
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
                  --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
-                 --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --pull-joint 3)
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --pull-joint auto)
 set_tests_properties(cli.plan_passes_rrcheck.paper12_pull_joint PROPERTIES TIMEOUT 300)
 # The desk must get a path too; its goal lies beside the books, so the path may cross no wall.
 add_test(NAME cli.plan_passes_rrcheck.desk

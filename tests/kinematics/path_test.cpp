@@ -5,6 +5,7 @@
 #include "rrsim/export/path_files.hpp"
 #include "rrsim/import/result_files.hpp"
 #include "rrsim/import/scene_loader.hpp"
+#include "rrsim/kinematics/forward_kinematics.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
@@ -117,6 +118,23 @@ TEST(PathPlanner, PullingJointDrivesTheFirstPartOfTheRetraction) {
     if (sign == 0.0) sign = turn > 0.0 ? 1.0 : -1.0;
     EXPECT_GT(sign * turn, 0.0) << "J3 turned back at waypoint " << k;
   }
+}
+
+// Chosen automatically: a joint before wall1 that pulls, with exactly the path that naming it gives.
+TEST(PathPlanner, PullingJointChosenAutomaticallyIsOneBeforeTheFirstWall) {
+  const Scene scene = load_sample("paper12");
+  PathOptions options;
+  options.pull_joint = -1;
+  const PathResult path = expect_valid_path(scene, options);
+  ASSERT_GT(path.pull_joint, 0) << path.pull_joint_stop;
+  EXPECT_GT(path.pull_joint_retraction, 0.0);
+  KinematicsWorkspace ws(scene.robot);
+  forward_kinematics(scene.robot, ws, path.waypoints.back());
+  const Wall& wall1 = std::get<Wall>(scene.obstacles.front().shape);
+  const auto side = [&](int point) { return wall1.normal.dot(ws.points[static_cast<std::size_t>(point)] - wall1.center); };
+  EXPECT_EQ(side(path.pull_joint) > 0.0, side(1) > 0.0) << "J" << path.pull_joint << " is beyond wall1 at the goal";
+  options.pull_joint = path.pull_joint;
+  EXPECT_EQ(plan_path(scene, options).waypoints, path.waypoints);
 }
 
 // A joint beyond the first wall cannot pull: the planner says so and plans as it does by default.

@@ -27,7 +27,8 @@
 ///   retraction d is the one the others follow with the least cost (a golden-section search over
 ///   d, each trial a damped Gauss-Newton solve with joint j held). When turning j retracts the arm
 ///   no further (it reached its start angle, the step gains under 0.1 mm, or its motion is not
-///   proven), the slide takes over from there as by default.
+///   proven), the slide takes over from there as by default. With pull_joint = -1 the joint is
+///   chosen: of those before the first wall, the one whose first turn retracts the arm furthest.
 /// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
@@ -80,7 +81,7 @@ struct PathOptions {
   double previous_pull = 0.03;  ///< metres per radian: every joint's pull towards the last waypoint
   double contact_gap = 0.004;   ///< metres of clearance the one-sided contact rows keep while pulling back
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
-  int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; 0: none, the slide alone
+  int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps
   bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
