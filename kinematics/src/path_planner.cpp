@@ -1076,7 +1076,8 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
 /// The pull-back's attempts after the first is stuck: a third of the step (a slower slide finds
 /// its way past joints entering thick walls), then also the whole body following its track
 /// (its old form; it passes where the openings alone leave the body free to jam), then those
-/// with the contact rows' gap halved, and the finer one with it quartered.
+/// with the contact rows' gap halved, and the finer one with it quartered; then the openings
+/// weighted far above the track.
 std::vector<PathOptions> retry_options(const PathOptions& options) {
   std::vector<PathOptions> retries;
   if (options.method != PathMethod::pull_back || !options.retry) return retries;
@@ -1097,6 +1098,18 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   PathOptions tightest = finer;
   tightest.contact_gap = options.contact_gap / 4.0;
   retries.push_back(tightest);
+  // Then the openings weighted a hundred times more than the body's track (the finer slide, half
+  // the gap), and a thousand times (a quarter of the gap): the body slides through the openings
+  // first and the rest of the arm leaves its track as far as it must. This passes a wall near the
+  // base, which the few joints before it can feed only with the body beyond it bending aside.
+  PathOptions openings_first = finer;
+  openings_first.opening_weight = 100.0 * options.opening_weight;
+  openings_first.contact_gap = options.contact_gap / 2.0;
+  retries.push_back(openings_first);
+  PathOptions openings_only = options;
+  openings_only.opening_weight = 1000.0 * options.opening_weight;
+  openings_only.contact_gap = options.contact_gap / 4.0;
+  retries.push_back(openings_only);
   return retries;
 }
 

@@ -151,6 +151,21 @@ TEST(PathPlanner, JointBeyondTheFirstWallDoesNotPull) {
   EXPECT_EQ(path.waypoints, by_default.waypoints);
 }
 
+// A wall near the base, threaded by L4, that J1..J4 alone cannot feed: the pull-back gets through
+// only when the openings outweigh the body's track (the retries' last attempts), so that the body
+// beyond the wall bends aside. Seeds 74 (a thick hole) and 130 (a thin gap, two more walls).
+TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
+  for (const std::uint64_t seed : {74u, 130u}) {
+    SCOPED_TRACE("generated seed " + std::to_string(seed));
+    const GeneratedScene generated = generate_feasible_scene(seed);
+    ASSERT_TRUE(generated.scene.start.has_value());
+    PathOptions options;
+    options.fallback_to_waypoints = false;
+    const PathResult path = expect_valid_path(generated.scene, options);
+    EXPECT_EQ(path.method, "pull-back");
+  }
+}
+
 // The final proof may take a segment's proof from the search (the very same certify_motion call):
 // what it reports must be what certify_motion of every segment, made afresh, reports.
 TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
@@ -273,15 +288,19 @@ TEST(PathEvents, FindWhatEverySampleFinds) {
   EXPECT_GT(edge_events, 0);
 }
 
-// Generated seed 135: the pull-back is stuck (the body lags in wall1) and the middle
-// configurations fall back: back from the goal they bring the arm out of both walls, but the
-// straight tool route from the start runs into wall1 (the start's upper arm is beyond its edge);
-// the random trees join the start to them.
-// The generated scene of `seed`, which the pull-back is stuck on and its fallback plans.
+// The generated scene of `seed` (with a start).
 Scene generated_with_start(std::uint64_t seed) {
   GeneratedScene generated = generate_feasible_scene(seed);
   if (!generated.scene.start) throw std::logic_error("generated scene " + std::to_string(seed) + " has no start");
   return std::move(generated.scene);
+}
+
+/// The middle configurations' path of the scene (PathMethod::waypoints, which the pull-back also
+/// falls back to where it is stuck).
+PathResult planned_by_waypoints(const Scene& scene) {
+  PathOptions options;
+  options.method = PathMethod::waypoints;
+  return plan_path(scene, options);
 }
 
 void expect_found_by_waypoints(const PathResult& path) {
@@ -289,9 +308,12 @@ void expect_found_by_waypoints(const PathResult& path) {
   EXPECT_EQ(path.method, "waypoints");
 }
 
-TEST(PathPlanner, WaypointsFallbackJoinsTheStartByTrees) {
+// Generated seed 135: back from the goal the middle configurations bring the arm out of both
+// walls, but the straight tool route from the start runs into wall1 (the start's upper arm is
+// beyond its edge); the random trees join the start to them.
+TEST(PathPlanner, WaypointsJoinTheStartByTrees) {
   const Scene scene = generated_with_start(135);
-  const PathResult path = plan_path(scene);
+  const PathResult path = planned_by_waypoints(scene);
   ASSERT_NO_FATAL_FAILURE(expect_found_by_waypoints(path));
   EXPECT_EQ(path.waypoints.front(), *scene.start);
   KinematicsWorkspace ws(scene.robot);
@@ -307,12 +329,12 @@ TEST(PathPlanner, WaypointsFallbackJoinsTheStartByTrees) {
   }
 }
 
-// Generated seed 208: the pull-back is stuck and the middle configurations find a path, but one
-// of its segments, accepted by their 1 mm samples, comes too close to a wall for the proof; it is
-// replaced by a proven connection, so the path is handed out proven.
+// Generated seed 208: the middle configurations find a path, but one of its segments, accepted
+// by their 1 mm samples, comes too close to a wall for the proof; it is replaced by a proven
+// connection, so the path is handed out proven.
 TEST(PathPlanner, WaypointsSegmentsTheProofRefusesAreReconnected) {
   const Scene scene = generated_with_start(208);
-  const PathResult path = plan_path(scene);
+  const PathResult path = planned_by_waypoints(scene);
   ASSERT_NO_FATAL_FAILURE(expect_found_by_waypoints(path));
   KinematicsWorkspace ws(scene.robot);
   for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {

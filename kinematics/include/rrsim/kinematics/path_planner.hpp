@@ -83,7 +83,7 @@ struct PathOptions {
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
   int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
-  bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps
+  bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track
   bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
