@@ -156,10 +156,8 @@ std::string recheck(const rrsim::Scene& scene, const std::vector<Eigen::VectorXd
   return {};
 }
 
-RrsimRow run_rrsim(const rrsim::Scene& scene, rrsim::PathMethod method, int repeats) {
+RrsimRow run_rrsim(const rrsim::Scene& scene, const rrsim::PathOptions& options, int repeats) {
   RrsimRow row;
-  rrsim::PathOptions options;
-  options.method = method;
   std::vector<double> ms;
   double spent_ms = 0.0;
   for (int r = 0; r < repeats && (r == 0 || spent_ms < kRepeatBudgetMs); ++r) {
@@ -387,9 +385,20 @@ int main(int argc, char** argv) {
       const rrsim::Scene& scene = loaded.back();
       SceneNumbers numbers;
       numbers.name = name;
-      numbers.pull_back = run_rrsim(scene, rrsim::PathMethod::pull_back, opt.repeats);
+      rrsim::PathOptions options;
+      numbers.pull_back = run_rrsim(scene, options, opt.repeats);
       print_rrsim_row(name, "pull-back", numbers.pull_back);
-      numbers.waypoints = run_rrsim(scene, rrsim::PathMethod::waypoints, opt.repeats);
+      // The paper's pulling joint, chosen automatically (--pull-joint auto), for comparison.
+      options.pull_joint = -1;
+      const RrsimRow pulled = run_rrsim(scene, options, opt.repeats);
+      print_rrsim_row(name, "pull-joint", pulled);
+      if (pulled.found) {
+        std::printf("%-8s %-10s J%d pulled %.3f m (%s)\n", "", "", pulled.result.pull_joint,
+                    pulled.result.pull_joint_retraction, pulled.result.pull_joint_stop.c_str());
+      }
+      options = {};
+      options.method = rrsim::PathMethod::waypoints;
+      numbers.waypoints = run_rrsim(scene, options, opt.repeats);
       print_rrsim_row(name, "waypoints", numbers.waypoints);
       std::fflush(stdout);
       scenes.push_back(std::move(numbers));
