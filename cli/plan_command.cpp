@@ -29,6 +29,7 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   double timeout = 0.0;  ///< seconds; 0: unlimited
   std::string hold_orientation;  ///< goal, start or R,P,Y in degrees; empty: none
+  double hold_wrist_rate = PathOptions{}.hold_wrist_turn_per_metre;  ///< rad per metre of the wrist's path; 0: no limit
   int pull_joint = 0;            ///< 1..n: the joint that pulls the arm back first; 0: none (the slide alone)
   double pull_step_deg = PathOptions{}.pull_joint_step * 180.0 / M_PI;
 };
@@ -78,6 +79,7 @@ int run_plan(const PlanOptions& options) {
   plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
   plan.deadline = deadline_after(options.timeout);
   if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
+  plan.hold_wrist_turn_per_metre = options.hold_wrist_rate;
   if (options.pull_joint != 0) {
     if (options.method != PathMethod::pull_back) {
       throw InputError("command line", 0, "--pull-joint", "a pulling joint needs --method pull-back");
@@ -144,6 +146,11 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--hold-orientation", options->hold_orientation,
                    "the tool rotation the wrist holds along the path where the obstacles allow it: goal, start, "
                    "or roll,pitch,yaw in degrees (default: none, the wrist moves as planned)");
+  plan->add_option("--hold-wrist-rate", options->hold_wrist_rate,
+                   "with --hold-orientation: radians a wrist joint may turn over a segment per metre the wrist "
+                   "moves, as it ramps into and out of the held rotation (default 20; 0: no limit, the wrist may "
+                   "turn all the way within one segment)")
+      ->check(CLI::NonNegativeNumber);
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

@@ -1004,9 +1004,12 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     if (options.hold_orientation) {
       OrientationHoldOptions hold_options;
       hold_options.motion = options.motion;
+      hold_options.max_wrist_turn_per_metre = options.hold_wrist_turn_per_metre;
       const OrientationHold hold = hold_tool_orientation(scene, forward, *options.hold_orientation, hold_options);
       result.orientation_held = hold.held_count;
       result.orientation_inner = hold.inner_count;
+      result.orientation_wrist_step = hold.wrist_step;
+      result.orientation_planned_wrist_step = hold.planned_wrist_step;
       for (std::size_t k = 1; k + 1 < forward.size(); ++k) {
         result.orientation_deviation += hold.deviation[k] / hold.inner_count;
         result.orientation_planned_deviation += hold.planned_deviation[k] / hold.inner_count;

@@ -92,6 +92,9 @@ struct PathOptions {
   /// The tool's rotation (R_WT) the wrist holds along the path where the obstacles allow it
   /// (tool_orientation_hold.hpp); none: the wrist moves as planned.
   std::optional<Eigen::Matrix3d> hold_orientation;
+  /// radians a wrist joint may turn over a segment per metre the wrist moves while it ramps into
+  /// and out of the held rotation (OrientationHoldOptions; 0: no limit)
+  double hold_wrist_turn_per_metre = 20.0;
   MotionOptions motion;
   TimingLimits timing;
   std::function<void(const std::string&)> progress;  ///< called about once a second while planning
@@ -124,6 +127,8 @@ struct PathResult {
   int orientation_inner = 0;              ///< waypoints between the start and the goal
   double orientation_deviation = 0.0;     ///< mean over those of the angle to the held rotation, radians
   double orientation_planned_deviation = 0.0;  ///< the same before the wrist was turned
+  double orientation_wrist_step = 0.0;    ///< radians: the largest turn of a wrist joint over one segment
+  double orientation_planned_wrist_step = 0.0;  ///< the same before the wrist was turned
   int pull_joint = 0;                     ///< the joint that pulled (PathOptions::pull_joint), 0: none
   double pull_joint_retraction = 0.0;     ///< metres of retraction it drove before the slide took over
   int pull_joint_waypoints = 0;           ///< its steps: the waypoints just before the goal
