@@ -36,7 +36,8 @@ std::string path_json(const Scene& scene, const PathResult& path) {
     doc["stats"]["orientation_mean_deviation_deg"] = path.orientation_deviation * 180.0 / M_PI;
     doc["stats"]["orientation_planned_mean_deviation_deg"] = path.orientation_planned_deviation * 180.0 / M_PI;
     doc["stats"]["orientation_wrist_step_deg"] = path.orientation_wrist_step * 180.0 / M_PI;
-    doc["stats"]["orientation_planned_wrist_step_deg"] = path.orientation_planned_wrist_step * 180.0 / M_PI;
+    doc["stats"]["orientation_wrist_rad_per_m"] = path.orientation_wrist_rate;
+    doc["stats"]["orientation_planned_wrist_rad_per_m"] = path.orientation_planned_wrist_rate;
   }
   if (path.pull_joint > 0) {
     doc["stats"]["pull_joint"] = path.pull_joint;
@@ -84,9 +85,9 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
     out << "  tool orientation held at " << path.orientation_held << " of the " << path.orientation_inner
         << " waypoints between the start and the goal; elsewhere turned towards it as far as the obstacles allow: "
         << "mean deviation " << path.orientation_deviation * 180.0 / M_PI << " deg ("
-        << path.orientation_planned_deviation * 180.0 / M_PI << " deg as planned); largest wrist joint turn "
-        << "over one segment " << path.orientation_wrist_step * 180.0 / M_PI << " deg ("
-        << path.orientation_planned_wrist_step * 180.0 / M_PI << " deg as planned)\n";
+        << path.orientation_planned_deviation * 180.0 / M_PI << " deg as planned); a wrist joint turns at most "
+        << path.orientation_wrist_rate << " rad per metre the wrist moves (" << path.orientation_planned_wrist_rate
+        << " as planned), " << path.orientation_wrist_step * 180.0 / M_PI << " deg over one segment\n";
   }
   if (path.pull_joint > 0) {
     out << "  J" << path.pull_joint << " pulled " << path.pull_joint_retraction << " m of the retraction in "

@@ -1009,7 +1009,8 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.orientation_held = hold.held_count;
       result.orientation_inner = hold.inner_count;
       result.orientation_wrist_step = hold.wrist_step;
-      result.orientation_planned_wrist_step = hold.planned_wrist_step;
+      result.orientation_wrist_rate = hold.wrist_rate;
+      result.orientation_planned_wrist_rate = hold.planned_wrist_rate;
       for (std::size_t k = 1; k + 1 < forward.size(); ++k) {
         result.orientation_deviation += hold.deviation[k] / hold.inner_count;
         result.orientation_planned_deviation += hold.planned_deviation[k] / hold.inner_count;

@@ -105,10 +105,11 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
 
   // Per waypoint: the wrist that gives the tool the chosen rotation, one branch along the whole
   // path (each the setting nearest to its neighbour's, from the end that has the rotation, else
-  // from the planned wrist after the start); none where the joint limits allow none.
+  // from the planned wrist after the start); none where the joint limits allow none, nor at an
+  // end without the rotation.
   std::vector<std::optional<Eigen::VectorXd>> held_wrist(count);
-  held_wrist.front() = planned.front();
-  held_wrist.back() = planned.back();
+  if (hold.fraction.front() == 1.0) held_wrist.front() = planned.front();
+  if (hold.fraction.back() == 1.0) held_wrist.back() = planned.back();
   const bool from_goal = hold.fraction.back() == 1.0 && hold.fraction.front() != 1.0;
   Eigen::VectorXd reference = from_goal ? planned.back() : hold.fraction.front() == 1.0 ? planned.front() : planned[1];
   for (std::size_t i = 1; i < last; ++i) {
@@ -141,9 +142,9 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
     const double length = (wrist_point[s] - wrist_point[s - 1]).norm();
     bound[s] = std::max(wrist_step(planned[s - 1], planned[s]), rate * length);
     // Between fractions f' and f the wrist turns by at most the larger of the planned and the
-    // held step, plus |f - f'| times the turn from the planned to the held setting.
-    const double held_step =
-        held_wrist[s - 1] && held_wrist[s] ? wrist_step(*held_wrist[s - 1], *held_wrist[s]) : unlimited;
+    // held step, plus |f - f'| times the turn from the planned to the held setting (an end
+    // without a held setting stays at 0).
+    const double held_step = held_wrist[s - 1] && held_wrist[s] ? wrist_step(*held_wrist[s - 1], *held_wrist[s]) : 0.0;
     const double room = bound[s] - std::max(wrist_step(planned[s - 1], planned[s]), held_step);
     const double turn = std::max(spread[s - 1], spread[s]);
     if (turn > 0.0) slope[s] = std::max(0.0, room) / turn;
@@ -225,7 +226,13 @@ OrientationHold hold_tool_orientation(const Scene& scene, std::vector<Eigen::Vec
   waypoints = current;
   hold.fraction = fraction;
   hold.wrist_step = 0.0;
-  for (std::size_t k = 1; k < count; ++k) hold.wrist_step = std::max(hold.wrist_step, wrist_step(waypoints[k - 1], waypoints[k]));
+  for (std::size_t k = 1; k < count; ++k) {
+    hold.wrist_step = std::max(hold.wrist_step, wrist_step(waypoints[k - 1], waypoints[k]));
+    const double length = (wrist_point[k] - wrist_point[k - 1]).norm();
+    if (length <= 0.0) continue;
+    hold.wrist_rate = std::max(hold.wrist_rate, wrist_step(waypoints[k - 1], waypoints[k]) / length);
+    hold.planned_wrist_rate = std::max(hold.planned_wrist_rate, wrist_step(planned[k - 1], planned[k]) / length);
+  }
   for (std::size_t k = 1; k < last; ++k) {
     hold.held[k] = fraction[k] == 1.0;
     hold.held_count += hold.held[k];

@@ -136,6 +136,7 @@ void expect_wrist_ramped(const char* sample) {
   }
   EXPECT_DOUBLE_EQ(hold.wrist_step, largest);
   EXPECT_DOUBLE_EQ(hold.planned_wrist_step, planned_largest);
+  EXPECT_LE(hold.wrist_rate, std::max(options.max_wrist_turn_per_metre, hold.planned_wrist_rate) + 1e-9);
   // The ramps: somewhere the tool is turned part of the way next to a held waypoint.
   int ramps = 0;
   for (std::size_t k = 1; k + 1 < waypoints.size(); ++k) {
@@ -176,7 +177,10 @@ TEST(ToolOrientationHold, ThePlannerReportsWhatItHeld) {
   EXPECT_GE(at_goal_rotation, path.orientation_held);
   EXPECT_GT(path.orientation_held, 0);
   EXPECT_GT(path.orientation_wrist_step, 0.0);
-  EXPECT_GT(path.orientation_planned_wrist_step, 0.0);
+  EXPECT_GT(path.orientation_wrist_rate, 0.0);
+  EXPECT_LE(path.orientation_wrist_rate,
+            std::max(options.hold_wrist_turn_per_metre, path.orientation_planned_wrist_rate) + 1e-9);
+  EXPECT_GT(path.orientation_planned_wrist_rate, 0.0);
   // Without it nothing is held and nothing reported.
   EXPECT_EQ(plan_path(scene).orientation_held, -1);
 }

@@ -128,7 +128,8 @@ struct PathResult {
   double orientation_deviation = 0.0;     ///< mean over those of the angle to the held rotation, radians
   double orientation_planned_deviation = 0.0;  ///< the same before the wrist was turned
   double orientation_wrist_step = 0.0;    ///< radians: the largest turn of a wrist joint over one segment
-  double orientation_planned_wrist_step = 0.0;  ///< the same before the wrist was turned
+  double orientation_wrist_rate = 0.0;    ///< the largest over a segment per metre the wrist moves, rad/m
+  double orientation_planned_wrist_rate = 0.0;  ///< the same before the wrist was turned
   int pull_joint = 0;                     ///< the joint that pulled (PathOptions::pull_joint), 0: none
   double pull_joint_retraction = 0.0;     ///< metres of retraction it drove before the slide took over
   int pull_joint_waypoints = 0;           ///< its steps: the waypoints just before the goal

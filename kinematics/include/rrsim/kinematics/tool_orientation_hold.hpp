@@ -56,6 +56,8 @@ struct OrientationHold {
   std::vector<double> fraction;
   double wrist_step = 0.0;          ///< radians: the largest turn of a wrist joint over one segment
   double planned_wrist_step = 0.0;  ///< the same on the path as planned
+  double wrist_rate = 0.0;          ///< radians per metre the wrist moves: the largest over the segments where it moves
+  double planned_wrist_rate = 0.0;  ///< the same on the path as planned
   int passes = 0;                   ///< passes until no waypoint fell short
 };
 
