@@ -38,7 +38,7 @@ namespace rrsim {
 struct OrientationHoldOptions {
   MotionOptions motion;
   double keep_clearance = 0.002;  ///< metres: a changed waypoint's segments keep this, or the planned ones' clearance when less
-  int bisections = 5;             ///< of the partial turn where the chosen rotation is refused (0: none)
+  int bisections = 5;             ///< of the fraction where the one aimed at is refused (0: none)
   /// radians a wrist joint may turn over a segment per metre the wrist moves (0: no limit)
   double max_wrist_turn_per_metre = 20.0;
   int passes = 8;  ///< before a waypoint still short of its fraction keeps its planned wrist
@@ -51,8 +51,8 @@ struct OrientationHold {
   int inner_count = 0;     ///< waypoints between the start and the goal
   std::vector<double> deviation;          ///< per waypoint: radians between the tool's rotation and the chosen one
   std::vector<double> planned_deviation;  ///< the same on the path as planned
-  /// per waypoint: the fraction of the turn from the planned rotation to the chosen one (1: held;
-  /// the start and the goal: 1 where they have the chosen rotation, else 0)
+  /// per waypoint: how far its wrist joints went from their planned setting (0) to the held one
+  /// (1: held; the start and the goal: 1 where they have the chosen rotation, else 0)
   std::vector<double> fraction;
   double wrist_step = 0.0;          ///< radians: the largest turn of a wrist joint over one segment
   double planned_wrist_step = 0.0;  ///< the same on the path as planned
