@@ -285,7 +285,7 @@ class Planner {
     const JointLimit& limit = scene_.robot.limits[static_cast<std::size_t>(j)];
     const double end = sign > 0.0 ? (start[j] > q[j] ? start[j] : limit.upper) : (start[j] < q[j] ? start[j] : limit.lower);
     Eigen::VectorXd turned = q;
-    turned[j] += std::clamp(end - q[j], -turn, turn);
+    turned[j] = std::abs(end - q[j]) <= turn ? end : q[j] + std::copysign(turn, end - q[j]);
     return turned;
   }
 
