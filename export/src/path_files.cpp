@@ -42,7 +42,7 @@ std::string path_json(const Scene& scene, const PathResult& path) {
   if (!path.pull_joint_stop.empty()) {
     doc["stats"]["pull_joint"] = path.pull_joint;
     doc["stats"]["pull_joint_retraction"] = path.pull_joint_retraction;
-    doc["stats"]["pull_joint_steps"] = path.pull_joint_waypoints;
+    doc["stats"]["pull_joint_steps"] = path.pull_joint_steps;
     doc["stats"]["pull_joint_stop"] = path.pull_joint_stop;
   }
   if (!scene.meshes.empty()) {
@@ -93,7 +93,7 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
     out << "  no joint pulled: " << path.pull_joint_stop << "\n";
   } else if (!path.pull_joint_stop.empty()) {
     out << "  J" << path.pull_joint << " pulled " << path.pull_joint_retraction << " m of the retraction in "
-        << path.pull_joint_waypoints << " steps, the slide the rest (it stopped: " << path.pull_joint_stop << ")\n";
+        << path.pull_joint_steps << " steps, the slide the rest (it stopped: " << path.pull_joint_stop << ")\n";
   }
   out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
       << " s (trapezoidal per segment, stopping at each waypoint)\n";

@@ -334,7 +334,10 @@ class Planner {
     std::string why;
     while (d < total - 1e-12) {
       report("pulling back by J" + std::to_string(j + 1) + ", " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
-      if (out_of_time()) break;
+      if (out_of_time()) {
+        why = "the time ran out";
+        break;
+      }
       const Eigen::VectorXd turned = turned_joint(q, start, j, sign, turn);
       if (turned[j] == q[j]) {
         why = q[j] == start[j] ? "it reached its start angle" : "it reached its limit";
@@ -1033,7 +1036,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     result.pull_joint = planner.pulling_joint() > 0 ? planner.pulling_joint() : std::max(options.pull_joint, 0);
     result.pull_joint_retraction = planner.pulled();
     result.pull_joint_stop = planner.pull_stop();
-    result.pull_joint_waypoints = planner.pulled_steps();
+    result.pull_joint_steps = planner.pulled_steps();
   }
   if (planner.expired()) {
     result.status = PathStatus::expired;

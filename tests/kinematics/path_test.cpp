@@ -106,11 +106,11 @@ TEST(PathPlanner, PullingJointDrivesTheFirstPartOfTheRetraction) {
   const PathResult path = expect_valid_path(scene, options);
   ASSERT_EQ(path.pull_joint, 3);
   EXPECT_GT(path.pull_joint_retraction, 0.1) << path.pull_joint_stop;
-  ASSERT_GE(path.pull_joint_waypoints, 10);
-  ASSERT_LT(static_cast<std::size_t>(path.pull_joint_waypoints), path.waypoints.size());
+  ASSERT_GE(path.pull_joint_steps, 10);
+  ASSERT_LT(static_cast<std::size_t>(path.pull_joint_steps), path.waypoints.size());
   const std::size_t goal = path.waypoints.size() - 1;
   double sign = 0.0;
-  for (std::size_t k = goal - static_cast<std::size_t>(path.pull_joint_waypoints); k < goal; ++k) {
+  for (std::size_t k = goal - static_cast<std::size_t>(path.pull_joint_steps); k < goal; ++k) {
     // In retraction order, from waypoint k + 1 to k.
     const double turn = path.waypoints[k][2] - path.waypoints[k + 1][2];
     EXPECT_LE(std::abs(turn), options.pull_joint_step + 1e-12) << "step into waypoint " << k;
@@ -147,7 +147,7 @@ TEST(PathPlanner, JointBeyondTheFirstWallDoesNotPull) {
   ASSERT_EQ(path.status, PathStatus::found) << path.failure;
   EXPECT_EQ(path.pull_joint_stop, "it is not before the first wall");
   EXPECT_EQ(path.pull_joint_retraction, 0.0);
-  EXPECT_EQ(path.pull_joint_waypoints, 0);
+  EXPECT_EQ(path.pull_joint_steps, 0);
   EXPECT_EQ(path.waypoints, by_default.waypoints);
 }
 

@@ -23,12 +23,13 @@
 ///   Pulling joint (PathOptions::pull_joint, the paper's "move one joint before the first
 ///   obstacle"): by default no single joint pulls; every joint before the first wall feeds the
 ///   slide. With pull_joint = j, the retraction begins with joint j turning towards its start
-///   angle by pull_joint_step per step, held there, while the rest of the arm follows: the step's
-///   retraction d is the one the others follow with the least cost (a golden-section search over
-///   d, each trial a damped Gauss-Newton solve with joint j held). When turning j retracts the arm
-///   no further (it reached its start angle, the step gains under 0.1 mm, or its motion is not
-///   proven), the slide takes over from there as by default. With pull_joint = -1 the joint is
-///   chosen: of those before the first wall, the one whose first turn retracts the arm furthest.
+///   angle (or, when that retracts nothing, the other way) by pull_joint_step per step, held
+///   there, while the rest of the arm follows: the step's retraction d is the one the others
+///   follow with the least cost (a golden-section search over d, each trial a damped Gauss-Newton
+///   solve with joint j held). When turning j retracts the arm no further (it reached its start
+///   angle or its limit, the step gains under 0.1 mm, or its motion is not proven), the slide
+///   takes over from there as by default. With pull_joint = -1 the joint is chosen: of those
+///   before the first wall, the one whose first turn retracts the arm furthest.
 /// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
@@ -133,7 +134,7 @@ struct PathResult {
   double orientation_planned_wrist_rate = 0.0;  ///< the same before the wrist was turned
   int pull_joint = 0;                     ///< the joint that pulled (PathOptions::pull_joint), 0: none
   double pull_joint_retraction = 0.0;     ///< metres of retraction it drove before the slide took over
-  int pull_joint_waypoints = 0;           ///< its steps: the waypoints just before the goal
+  int pull_joint_steps = 0;               ///< its steps: the waypoints just before the goal
   std::string pull_joint_stop;            ///< why it stopped pulling
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
