@@ -19,7 +19,7 @@ wanted=("$@")
 
 sanitizers="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS="$sanitizers" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_FLAGS="$sanitizers" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DRRSIM_BUILD_FUZZERS=ON -DRRSIM_BUILD_TESTS=OFF -DRRSIM_BUILD_CLI=OFF -DRRSIM_BUILD_BENCHMARKS=OFF >/dev/null
 
 # Lines "target regressions-folder seed-folder ...", written by tests/fuzz/CMakeLists.txt.

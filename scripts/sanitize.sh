@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Builds rrsim and its tests with AddressSanitizer and UndefinedBehaviorSanitizer (gcc, -O1,
+# line tables only: -g1 keeps file:line in the reports and compiles in about half the time of -g;
 # benchmarks off) and runs the whole test suite; any sanitizer report fails the run.
 #
 #   scripts/sanitize.sh [BUILD_DIR]   (default: build-asan)
@@ -8,7 +9,7 @@ cd "$(dirname "$0")/.."
 build=${1:-build-asan}
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DRRSIM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2
