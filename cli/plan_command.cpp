@@ -139,8 +139,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--pull-joint", options->pull_joint,
-                   "joint J (before the first wall) that pulls the arm back first, as in the paper, or auto (the one "
-                   "whose first turn retracts the arm furthest): it turns step by step while the rest of the arm "
+                   "joint J (before the first wall) that pulls the arm back first, as in the paper, or auto (each one "
+                   "before the first wall pulls in turn; the one that retracts the arm furthest is taken): it turns step by step while the rest of the arm "
                    "follows, until turning it retracts the arm no more; then the slide goes on (default: no single "
                    "joint, every joint before the first wall feeds the slide)");
   plan->add_option("--pull-step", options->pull_step_deg, "degrees the pulling joint turns per step (default 1)")

@@ -289,35 +289,100 @@ class Planner {
     return turned;
   }
 
-  /// The pulling joint's share of the retraction (PathOptions::pull_joint), from (q, d): the joint
-  /// turns (towards its start angle when that retracts the arm, else the other way) and is held
-  /// there while the rest of the arm follows, at the retraction it follows best. With pull_joint
-  /// -1 the joint before the first wall whose first turn retracts the arm furthest pulls. Appends
-  /// the waypoints and advances q and d; sets pulling_joint_, pulled_ and pull_stop_.
+  /// What one joint pulls from (q, d) (pull_joint_from()): where the arm is then, the waypoints
+  /// after q, the metres of retraction it drove, in how many steps, and why it stopped.
+  struct JointPull {
+    Eigen::VectorXd q;
+    double d = 0.0;
+    std::vector<Eigen::VectorXd> waypoints;
+    double pulled = 0.0;
+    int steps = 0;
+    std::string stop;
+  };
+
+  /// Joint j pulls the arm back from (q, d): it turns towards its start angle (the other way when
+  /// that retracts nothing) and is held there while the rest of the arm follows, at the
+  /// retraction it follows best; each step gains at least kLeastGain, keeps the lag within its
+  /// limit and is proven, and a failing step is retried with half the turn.
+  JointPull pull_joint_from(const Polyline& reference, const std::vector<BodyPoint>& body, double lock,
+                            const Eigen::VectorXd& start, double total, const Eigen::VectorXd& q0, double d0, int j) {
+    constexpr double kLeastGain = 1e-4;  // metres of retraction a step must gain
+    JointPull pull{q0, d0, {}, 0.0, 0, {}};
+    held_joint_ = j;
+    double sign = start[j] >= q0[j] ? 1.0 : -1.0;
+    bool sign_known = false;
+    double turn = options_.pull_joint_step;
+    Eigen::VectorXd reached_q;
+    while (pull.d < total - 1e-12) {
+      report("pulling back by J" + std::to_string(j + 1) + ", " + std::to_string(static_cast<int>(100.0 * pull.d / total)) + "%");
+      if (out_of_time()) {
+        pull.stop = "the time ran out";
+        break;
+      }
+      const Eigen::VectorXd turned = turned_joint(pull.q, start, j, sign, turn);
+      if (turned[j] == pull.q[j]) {
+        pull.stop = pull.q[j] == start[j] ? "it reached its start angle" : "it reached its limit";
+        if (!sign_known) {  // it cannot turn its first way at all: the other way
+          sign = -sign;
+          sign_known = true;
+          continue;
+        }
+        break;
+      }
+      const double reached = followed_retraction(reference, body, lock, start, total, turned, pull.d, reached_q);
+      bool accepted = false;
+      if (reached - pull.d < kLeastGain) {
+        pull.stop = "turning it further retracts the arm no more";
+        if (!sign_known) {
+          sign = -sign;
+          sign_known = true;
+          continue;
+        }
+      } else if (const double lag = opening_lag(reference, reached, reached_q); lag > options_.max_lag) {
+        pull.stop = "the body would lag " + std::to_string(lag) + " m behind its track in " + scene_.obstacles[lag_obstacle_].name;
+      } else if (const MotionCheck check = proofs_.certify(scene_, ws_, reached_q, pull.q, search_motion_); !check.valid) {
+        pull.stop = check.problem;
+      } else {
+        accepted = true;
+      }
+      if (accepted) {
+        sign_known = true;
+        pull.waypoints.push_back(reached_q);
+        pull.q = reached_q;
+        pull.pulled += reached - pull.d;
+        ++pull.steps;
+        pull.d = reached;
+        turn = std::min(options_.pull_joint_step, 1.5 * turn);
+        continue;
+      }
+      turn *= 0.5;
+      if (turn < options_.pull_joint_step / 16.0) break;
+    }
+    if (pull.d >= total - 1e-12) pull.stop = "the arm is back through every wall";
+    held_joint_ = -1;
+    return pull;
+  }
+
+  /// The pulling joint's share of the retraction (PathOptions::pull_joint), from (q, d): that joint
+  /// pulls (pull_joint_from()); with pull_joint -1 each joint before the first wall pulls in turn
+  /// and the one that retracts the arm furthest is taken. Appends the waypoints and advances q and
+  /// d; sets pulling_joint_, pulled_, pulled_steps_ and pull_stop_.
   void pull_by_joint(const Polyline& reference, const std::vector<BodyPoint>& body, double lock,
                      const Eigen::VectorXd& start, double total, Eigen::VectorXd& q, double& d,
                      std::vector<Eigen::VectorXd>& out) {
-    constexpr double kLeastGain = 1e-4;  // metres of retraction a step must gain
     const int n = static_cast<int>(q.size());
     if (options_.pull_joint < -1 || options_.pull_joint == 0 || options_.pull_joint > n) {
       throw std::invalid_argument("pull_joint " + std::to_string(options_.pull_joint) + " is not a joint");
     }
     const auto before_first_wall = [&](int j) { return joint_arc_[static_cast<std::size_t>(j)] < first_arc_; };
     int j = options_.pull_joint - 1;
-    double sign = 0.0;  // 0: not known yet
-    Eigen::VectorXd reached_q;
+    JointPull best;
     if (options_.pull_joint < 0) {
-      double best = kLeastGain;
-      for (int candidate = 0; candidate < n && before_first_wall(candidate); ++candidate) {
-        held_joint_ = candidate;
-        for (const double way : {1.0, -1.0}) {
-          const Eigen::VectorXd turned = turned_joint(q, start, candidate, way, options_.pull_joint_step);
-          if (turned[candidate] == q[candidate]) continue;
-          const double gain = followed_retraction(reference, body, lock, start, total, turned, d, reached_q) - d;
-          if (gain > best) best = gain, j = candidate, sign = way;
-        }
+      j = -1;
+      for (int candidate = 0; candidate < n && before_first_wall(candidate) && !out_of_time(); ++candidate) {
+        JointPull pull = pull_joint_from(reference, body, lock, start, total, q, d, candidate);
+        if (pull.pulled > best.pulled) best = std::move(pull), j = candidate;
       }
-      held_joint_ = -1;
       if (j < 0) {
         pull_stop_ = "no joint before the first wall retracts the arm";
         return;
@@ -325,55 +390,16 @@ class Planner {
     } else if (!before_first_wall(j)) {
       pull_stop_ = "it is not before the first wall";
       return;
+    } else {
+      best = pull_joint_from(reference, body, lock, start, total, q, d, j);
     }
     pulling_joint_ = j + 1;
-    held_joint_ = j;
-    bool sign_known = sign != 0.0;
-    if (!sign_known) sign = start[j] >= q[j] ? 1.0 : -1.0;
-    double turn = options_.pull_joint_step;
-    std::string why;
-    while (d < total - 1e-12) {
-      report("pulling back by J" + std::to_string(j + 1) + ", " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
-      if (out_of_time()) {
-        why = "the time ran out";
-        break;
-      }
-      const Eigen::VectorXd turned = turned_joint(q, start, j, sign, turn);
-      if (turned[j] == q[j]) {
-        why = q[j] == start[j] ? "it reached its start angle" : "it reached its limit";
-        break;
-      }
-      const double reached = followed_retraction(reference, body, lock, start, total, turned, d, reached_q);
-      bool accepted = false;
-      if (reached - d < kLeastGain) {
-        why = "turning it further retracts the arm no more";
-        if (!sign_known) {
-          sign = -sign;
-          sign_known = true;
-          continue;
-        }
-      } else if (const double lag = opening_lag(reference, reached, reached_q); lag > options_.max_lag) {
-        why = "the body would lag " + std::to_string(lag) + " m behind its track in " + scene_.obstacles[lag_obstacle_].name;
-      } else if (const MotionCheck check = proofs_.certify(scene_, ws_, reached_q, q, search_motion_); !check.valid) {
-        why = check.problem;
-      } else {
-        accepted = true;
-      }
-      if (accepted) {
-        sign_known = true;
-        out.push_back(reached_q);
-        q = reached_q;
-        pulled_ += reached - d;
-        ++pulled_steps_;
-        d = reached;
-        turn = std::min(options_.pull_joint_step, 1.5 * turn);
-        continue;
-      }
-      turn *= 0.5;
-      if (turn < options_.pull_joint_step / 16.0) break;
-    }
-    pull_stop_ = why.empty() ? "the arm is back through every wall" : why;
-    held_joint_ = -1;
+    pulled_ = best.pulled;
+    pulled_steps_ = best.steps;
+    pull_stop_ = best.stop;
+    out.insert(out.end(), best.waypoints.begin(), best.waypoints.end());
+    q = best.q;
+    d = best.d;
   }
 
   /// From q towards `target` along the straight joint-space line, each point pushed off the

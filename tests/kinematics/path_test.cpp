@@ -137,6 +137,27 @@ TEST(PathPlanner, PullingJointChosenAutomaticallyIsOneBeforeTheFirstWall) {
   EXPECT_EQ(plan_path(scene, options).waypoints, path.waypoints);
 }
 
+// Chosen automatically, the joint is the one that pulls furthest: on paper14 the first turn of J2
+// gains the most, but J6 pulls further in the end (0.139 m against 0.086 m). No joint before the
+// first wall, named, pulls further than the one chosen.
+TEST(PathPlanner, PullingJointChosenAutomaticallyPullsFurthest) {
+  const Scene scene = load_sample("paper14");
+  PathOptions options;
+  options.pull_joint = -1;
+  const PathResult chosen = plan_path(scene, options);
+  ASSERT_EQ(chosen.status, PathStatus::found) << chosen.failure;
+  ASSERT_GT(chosen.pull_joint, 0) << chosen.pull_joint_stop;
+  int compared = 0;
+  for (int j = 1; j <= scene.robot.dof(); ++j) {
+    options.pull_joint = j;
+    const PathResult named = plan_path(scene, options);
+    if (named.pull_joint_stop == "it is not before the first wall") break;
+    ++compared;
+    EXPECT_LE(named.pull_joint_retraction, chosen.pull_joint_retraction) << "J" << j << " pulls further than J" << chosen.pull_joint;
+  }
+  EXPECT_GE(compared, 2);
+}
+
 // A joint beyond the first wall cannot pull: the planner says so and plans as it does by default.
 TEST(PathPlanner, JointBeyondTheFirstWallDoesNotPull) {
   const Scene scene = load_sample("paper12");
@@ -462,7 +483,10 @@ TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
   for (const char* name : {"paper12", "paper14", "six"}) {
     const Scene scene = load_sample(name);
     KinematicsWorkspace ws(scene.robot);
-    const IkResult goals = solve_ik(scene, {.all = true, .max_candidates = 4});
+    IkOptions ik;
+    ik.all = true;
+    ik.max_candidates = 4;
+    const IkResult goals = solve_ik(scene, ik);
     ASSERT_FALSE(goals.solutions.empty()) << name;
     std::mt19937_64 rng(7);
     std::normal_distribution<double> noise(0.0, 1.0);

@@ -123,7 +123,9 @@ void expect_wrist_ramped(const char* sample) {
     planned_largest = std::max(planned_largest, wrist_step(planned.waypoints[k - 1], planned.waypoints[k]));
     EXPECT_GE(hold.fraction[k], 0.0);
     EXPECT_LE(hold.fraction[k], 1.0);
-    if (k + 1 < waypoints.size()) EXPECT_EQ(hold.held[k], hold.fraction[k] == 1.0) << "waypoint " << k;
+    if (k + 1 < waypoints.size()) {
+      EXPECT_EQ(hold.held[k], hold.fraction[k] == 1.0) << "waypoint " << k;
+    }
     // A changed segment keeps the planned clearance, or 2 mm where that is less (certified
     // again here), and is valid by 1 mm sampling.
     if (waypoints[k - 1] == planned.waypoints[k - 1] && waypoints[k] == planned.waypoints[k]) continue;

@@ -28,8 +28,9 @@
 ///   follow with the least cost (a golden-section search over d, each trial a damped Gauss-Newton
 ///   solve with joint j held). When turning j retracts the arm no further (it reached its start
 ///   angle or its limit, the step gains under 0.1 mm, or its motion is not proven), the slide
-///   takes over from there as by default. With pull_joint = -1 the joint is chosen: of those
-///   before the first wall, the one whose first turn retracts the arm furthest.
+///   takes over from there as by default. With pull_joint = -1 the joint is chosen: each joint
+///   before the first wall pulls in turn, and the one whose pull retracts the arm furthest is
+///   taken (its pull, not a second one, goes on the path).
 /// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
