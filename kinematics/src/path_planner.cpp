@@ -1152,7 +1152,10 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   const auto started = Clock::now();
   PathResult result = plan_once(scene, goal_q, options);
   if (options.method == PathMethod::pull_back) {
-    for (const PathOptions& retry : retry_options(options)) {
+    // The retries keep the pulling joint the first attempt chose, rather than choose again.
+    PathOptions retried = options;
+    if (options.pull_joint < 0 && result.pull_joint > 0) retried.pull_joint = result.pull_joint;
+    for (const PathOptions& retry : retry_options(retried)) {
       if (result.status != PathStatus::stuck) break;
       PathResult again = plan_once(scene, goal_q, retry);
       if (again.status != PathStatus::stuck) result = std::move(again);
