@@ -4,7 +4,7 @@
 //
 //   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--generated N] [--generated-seconds S]
 //                    [--no-samples] [--quick] [--profile SCENE [--count N]]
-//                    [--generated-seed S]... [--write-generated DIR]
+//                    [--generated-seed S]... [--write-generated DIR] [--feed-check-all]
 //
 // rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
 // (5; 3 with --quick; no further runs once 5 s are spent), wall clock (std::chrono::steady_clock) around the whole call (IK of
@@ -26,7 +26,11 @@
 // 1 mm samples against the meshes themselves; the goal configuration valid); a path that fails
 // it is a failure. Success rate, median and 99th
 // percentile of the time over all runs (failures at the time they took), and the failures
-// grouped by their reason (numbers masked as #).
+// grouped by their reason (numbers masked as #). On each scene not planned, the feed check of its
+// first wall (feed_check.hpp, 2-degree lattice from the first goal solution) says whether the
+// joints before that wall can feed the arm back through it at all; the scenes it blocks (very
+// probably without a path) are counted apart in a second line, the target's verdict counts all.
+// --feed-check-all runs the check on the planned scenes too, where it must block none.
 // --profile SCENE (paper12, paper14, six, desk) plans that sample scene with the pull-back --count
 // times (default 20) and prints the median time, waypoints and clearance; nothing else runs.
 // For instruction counts, under callgrind:
@@ -43,6 +47,7 @@
 
 #include "rrsim/export/scene_writer.hpp"
 #include "rrsim/import/scene_loader.hpp"
+#include "rrsim/kinematics/feed_check.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
@@ -85,6 +90,7 @@ struct Options {
   int count = 20;       ///< plans of the profile loop
   std::vector<int> generated_seeds;  ///< empty: 1..generated
   std::string write_generated;       ///< folder for the generated scenes' files; empty: none
+  bool feed_check_all = false;       ///< the feed check on the planned generated scenes too
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -107,6 +113,8 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   app.add_option("--generated-seed", o.generated_seeds, "plan this generated seed (repeatable) instead of 1..N")
       ->check(CLI::PositiveNumber);
   app.add_option("--write-generated", o.write_generated, "write each generated scene to DIR/seedS.yaml");
+  app.add_flag("--feed-check-all", o.feed_check_all,
+               "run the feed check of the first wall on the planned generated scenes too (it should block none)");
   app.parse(argc, argv);
   if (!o.generated_seeds.empty()) o.generated = static_cast<int>(o.generated_seeds.size());
   o.samples = !no_samples;
@@ -274,6 +282,8 @@ void print_ompl_row(const std::string& scene, const char* planner, const OmplRow
 struct GeneratedNumbers {
   int runs = 0;
   int success = 0;
+  int blocked = 0;  ///< failures whose first wall the feed check blocks (feed_check.hpp)
+  int planned_checked = 0, planned_blocked = 0;  ///< with --feed-check-all: planned scenes checked, and blocked (wrongly)
   double median_ms = 0.0;
   double p99_ms = 0.0;
 };
@@ -285,8 +295,27 @@ std::string reason_key(const std::string& failure) {
   return std::regex_replace(key, number, "#");
 }
 
+/// On a generated scene that was not planned: whether the joints before its first wall can feed
+/// the arm back through it at all, on a 2-degree lattice from its first goal solution
+/// (feed_check.hpp); counts it in numbers.blocked when they cannot. Returns the line to print.
+std::string check_feed(int seed, const rrsim::Scene& scene, GeneratedNumbers& numbers) {
+  rrsim::IkOptions ik;
+  ik.all = true;
+  const rrsim::IkResult goals = rrsim::solve_ik(scene, ik);
+  std::string line = "seed " + std::to_string(seed) + ": ";
+  if (goals.solutions.empty()) return line + "no goal solution";
+  const rrsim::FeedCheckOptions options;
+  const auto started = Clock::now();
+  const rrsim::FeedCheck check = rrsim::check_first_wall_feed(scene, goals.solutions.front().q, options);
+  if (check.verdict == rrsim::FeedCheck::Verdict::blocked) ++numbers.blocked;
+  char took[32];
+  std::snprintf(took, sizeof took, " [%.1f s]", std::chrono::duration<double>(Clock::now() - started).count());
+  return line + rrsim::describe(scene, check, options) + took;
+}
+
 GeneratedNumbers run_generated(const Options& opt) {
   GeneratedNumbers numbers;
+  std::vector<std::string> feed_checks;
   std::vector<double> ms;
   std::map<std::string, std::vector<int>> failures;
   const auto section_started = Clock::now();
@@ -309,8 +338,18 @@ GeneratedNumbers run_generated(const Options& opt) {
       took_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
       if (result.status == rrsim::PathStatus::found) {
         ++numbers.success;
+        if (opt.feed_check_all) {
+          GeneratedNumbers check;
+          const std::string line = check_feed(seed, generated.scene, check);
+          ++numbers.planned_checked;
+          if (check.blocked > 0) {
+            ++numbers.planned_blocked;
+            feed_checks.push_back(line + " (planned: the check is wrong here)");
+          }
+        }
       } else {
         failure = result.status == rrsim::PathStatus::expired ? "time budget exhausted: " + result.failure : result.failure;
+        feed_checks.push_back(check_feed(seed, generated.scene, numbers));
       }
     } catch (const std::exception& e) {
       failure = std::string("threw: ") + e.what();
@@ -336,6 +375,14 @@ GeneratedNumbers run_generated(const Options& opt) {
     for (std::size_t k = 0; k < seeds.size() && k < 12; ++k) list += (k ? "," : "") + std::to_string(seeds[k]);
     if (seeds.size() > 12) list += ",...";
     std::printf("  %3zu x %s [seeds %s]\n", seeds.size(), reason.c_str(), list.c_str());
+  }
+  if (opt.feed_check_all) {
+    std::printf("  feed check on the planned scenes: %d of %d blocked (a path was found there, so each would be a false "
+                "verdict)\n", numbers.planned_blocked, numbers.planned_checked);
+  }
+  if (!feed_checks.empty()) {
+    std::printf("  feed check of the first wall where no path was found (feed_check.hpp, first goal solution):\n");
+    for (const std::string& line : feed_checks) std::printf("    %s\n", line.c_str());
   }
   return numbers;
 }
@@ -498,6 +545,13 @@ int main(int argc, char** argv) {
     const double percent = generated.runs ? 100.0 * generated.success / generated.runs : 0.0;
     std::printf("  target: success on >= %.0f%% of generated feasible scenes with a start: %.1f%% of %d: %s\n",
                 kGeneratedSuccessPercent, percent, generated.runs, verdict(percent >= kGeneratedSuccessPercent));
+    // The generator makes scenes with a valid goal, not with a path: a scene whose first wall its
+    // proximal joints cannot feed very probably has none. Evidence only (a lattice), so the
+    // target's verdict above counts every scene.
+    const int rest = generated.runs - generated.blocked;
+    std::printf("  without the %d scene(s) whose first wall the lattice blocks (very probably no path; evidence, not "
+                "proof): %d of %d planned (%.1f%%)\n",
+                generated.blocked, generated.success, rest, rest ? 100.0 * generated.success / rest : 0.0);
   }
   std::printf("load average at end: %s\n", load_average().c_str());
   return 0;

@@ -24,4 +24,5 @@ rrsim_add_layer(kinematics
     src/path_planner.cpp
     src/middle_configurations.cpp
     src/tree_connect.cpp
+    src/feed_check.cpp
   PUBLIC_DEPENDS rrsim::geometry)

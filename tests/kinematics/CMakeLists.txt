@@ -39,3 +39,7 @@ rrsim_add_test(tool_orientation_hold_tests
   SOURCES
     tool_orientation_hold_test.cpp
   LIBS rrsim::import)
+rrsim_add_test(feed_check_tests
+  SOURCES
+    feed_check_test.cpp
+  LIBS rrsim::import)

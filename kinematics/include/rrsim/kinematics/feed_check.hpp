@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// Whether the joints before the first wall can feed the arm back through it: a search over a
+/// lattice of their angles, the evidence rrsim gives when the pull-back is stuck at that wall.
+///
+/// To come back out, the arm must slide through the first wall it threads: the point where its
+/// body crosses that wall's mid-plane (inside the wall's extent, so through an opening) has to
+/// move continuously along the body from where it is at the goal to the tool tip. Until that
+/// crossing reaches joint J(K+1), only J1..JK (K = the threading link + 1) place the links that
+/// matter, L1..LK, so this is a question about K angles alone. The check walks a lattice of
+/// those angles, `step` apart and anchored at the goal, over the whole joint range: a node counts
+/// when L1..LK keep `clearance` from every obstacle and from each other (non-adjacent pairs) and
+/// cross the wall's mid-plane inside its extent; neighbours differ by one step in one angle.
+/// Best first (furthest crossing first) from the goal's node, it stops when the crossing reaches
+/// J(K+1), to within 1 cm (the joints can feed the arm that far; the check says no more) or when the goal's
+/// connected part of the lattice is exhausted (blocked: the crossing never gets further than
+/// `furthest_arc`).
+///
+/// Blocked is evidence, not proof: a way through gaps narrower than the lattice step is missed,
+/// and the mesh obstacles themselves are not checked (their primitives are, in Scene::obstacles).
+/// Not blocked proves nothing about the rest of the path.
+
+#include "rrsim/kinematics/scene.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+
+namespace rrsim {
+
+/// Options of check_first_wall_feed().
+struct FeedCheckOptions {
+  double step = 2.0 * 3.14159265358979323846 / 180.0;  ///< radians between lattice nodes
+  double clearance = 0.0;   ///< metres the links L1..LK keep from obstacles and each other at a node
+  long max_nodes = 20000000;  ///< nodes it may evaluate before it gives up (then neither verdict)
+};
+
+/// What check_first_wall_feed() found.
+struct FeedCheck {
+  enum class Verdict { no_wall, feeds, blocked, gave_up };
+  Verdict verdict = Verdict::no_wall;
+  std::size_t wall = 0;        ///< index into Scene::obstacles of the first wall the goal threads
+  int link = 0;                ///< the link threading it at the goal (1..n)
+  int joints = 0;              ///< K: the lattice is over J1..JK
+  double goal_arc = 0.0;       ///< metres from J1 along the body where the goal crosses the wall
+  double furthest_arc = 0.0;   ///< the furthest crossing the lattice reaches from the goal
+  double needed_arc = 0.0;     ///< where J(K+1) is: reaching it, the joints feed the arm that far
+  long nodes = 0;              ///< lattice nodes evaluated
+};
+
+/// The lattice search above from goal configuration `goal` (radians) of `scene`.
+FeedCheck check_first_wall_feed(const Scene& scene, const Eigen::VectorXd& goal, const FeedCheckOptions& options = {});
+
+/// One line for a user: which wall and joints, and what the lattice found.
+std::string describe(const Scene& scene, const FeedCheck& check, const FeedCheckOptions& options);
+
+}  // namespace rrsim

@@ -1,0 +1,101 @@
+// The feed check of the first wall (feed_check.hpp): where the joints before that wall can feed
+// the arm back through it on a lattice of their angles, and where they cannot.
+#include "rrsim/kinematics/feed_check.hpp"
+#include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/path_planner.hpp"
+#include "rrsim/kinematics/scene_generator.hpp"
+#include "sample_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace rrsim {
+namespace {
+
+using testing::load_sample;
+
+Eigen::VectorXd first_goal(const Scene& scene) {
+  IkOptions ik;
+  ik.all = true;
+  const IkResult goals = solve_ik(scene, ik);
+  EXPECT_FALSE(goals.solutions.empty()) << goals.failure;
+  return goals.solutions.empty() ? Eigen::VectorXd::Zero(scene.robot.dof()) : goals.solutions.front().q;
+}
+
+FeedCheckOptions lattice_of(double degrees) {
+  FeedCheckOptions options;
+  options.step = degrees * M_PI / 180.0;
+  return options;
+}
+
+// Generated seed 1: wall1, a thick hole 0.5 m from J1, threaded by L4; the pull-back is stuck
+// there and no other method plans it. On a 3-degree lattice of J1..J5 the crossing cannot get
+// from 0.483 m to anywhere near J6 (0.685 m): the whole connected part is walked and it stops
+// about 2 cm on.
+TEST(FeedCheck, BlocksAWallNearTheBaseItsJointsCannotFeed) {
+  const GeneratedScene generated = generate_feasible_scene(1);
+  const Scene& scene = generated.scene;
+  const Eigen::VectorXd goal = first_goal(scene);
+  const FeedCheckOptions options = lattice_of(3.0);
+  const FeedCheck check = check_first_wall_feed(scene, goal, options);
+  ASSERT_EQ(check.verdict, FeedCheck::Verdict::blocked) << describe(scene, check, options);
+  EXPECT_EQ(scene.obstacles[check.wall].name, "wall1");
+  EXPECT_EQ(check.link, 4);
+  EXPECT_EQ(check.joints, 5);
+  EXPECT_GE(check.furthest_arc, check.goal_arc);
+  EXPECT_LT(check.furthest_arc, check.needed_arc - 0.1) << describe(scene, check, options);
+  EXPECT_GT(check.nodes, 1000);
+  EXPECT_EQ(plan_path(scene).status, PathStatus::stuck);
+  const std::string line = describe(scene, check, options);
+  EXPECT_NE(line.find("wall1"), std::string::npos) << line;
+  EXPECT_NE(line.find("J1..J5"), std::string::npos) << line;
+}
+
+// Where the pull-back gets through, the joints before the first wall feed it: seeds 25 (a thick
+// gap near the base) and 130 (a thin gap near the base), and the reference scenes.
+TEST(FeedCheck, FeedsWhereThePullBackGetsThrough) {
+  const FeedCheckOptions options = lattice_of(3.0);
+  for (const std::uint64_t seed : {25u, 130u}) {
+    const GeneratedScene generated = generate_feasible_scene(seed);
+    const FeedCheck check = check_first_wall_feed(generated.scene, first_goal(generated.scene), options);
+    EXPECT_EQ(check.verdict, FeedCheck::Verdict::feeds) << "seed " << seed << ": " << describe(generated.scene, check, options);
+    EXPECT_GE(check.furthest_arc, check.needed_arc - 0.01) << "seed " << seed;
+  }
+  for (const char* name : {"paper12", "paper14", "six"}) {
+    const Scene scene = load_sample(name);
+    const FeedCheck check = check_first_wall_feed(scene, first_goal(scene), options);
+    EXPECT_EQ(check.verdict, FeedCheck::Verdict::feeds) << name << ": " << describe(scene, check, options);
+  }
+}
+
+// The nodes must keep the clearance asked for: with more than the goal itself keeps, nothing is
+// walked and the goal's crossing is as far as it gets.
+TEST(FeedCheck, NodesKeepTheClearanceAskedFor) {
+  const Scene scene = load_sample("paper12");
+  FeedCheckOptions options = lattice_of(3.0);
+  options.clearance = 0.05;
+  const FeedCheck check = check_first_wall_feed(scene, first_goal(scene), options);
+  EXPECT_EQ(check.verdict, FeedCheck::Verdict::blocked);
+  EXPECT_EQ(check.nodes, 1);
+  EXPECT_EQ(check.furthest_arc, check.goal_arc);
+}
+
+// A budget too small gives neither verdict; no wall, nothing to check.
+TEST(FeedCheck, GivesUpOnItsBudgetAndNeedsAWall) {
+  const GeneratedScene generated = generate_feasible_scene(1);
+  FeedCheckOptions options = lattice_of(3.0);
+  options.max_nodes = 500;
+  const FeedCheck check = check_first_wall_feed(generated.scene, first_goal(generated.scene), options);
+  EXPECT_EQ(check.verdict, FeedCheck::Verdict::gave_up);
+  EXPECT_LE(check.nodes, 501);
+  Scene open = load_sample("paper12");
+  const Eigen::VectorXd goal = first_goal(open);
+  std::erase_if(open.obstacles, [](const NamedObstacle& o) { return std::holds_alternative<Wall>(o.shape); });
+  open.passages.clear();
+  EXPECT_EQ(check_first_wall_feed(open, goal, options).verdict, FeedCheck::Verdict::no_wall);
+}
+
+}  // namespace
+}  // namespace rrsim
