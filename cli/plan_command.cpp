@@ -9,6 +9,8 @@
 #include "rrsim/export/render_path.hpp"
 #include "rrsim/import/input_error.hpp"
 #include "rrsim/import/scene_loader.hpp"
+#include "rrsim/kinematics/feed_check.hpp"
+#include "rrsim/kinematics/ik_solver.hpp"
 
 #include <charconv>
 #include <filesystem>
@@ -33,6 +35,7 @@ struct PlanOptions {
   double hold_wrist_rate = PathOptions{}.hold_wrist_turn_per_metre;  ///< rad per metre of the wrist's path; 0: no limit
   std::string pull_joint;        ///< J (1..n) or auto: the joint that pulls the arm back first; empty: none (the slide alone)
   double pull_step_deg = PathOptions{}.pull_joint_step * 180.0 / M_PI;
+  bool feed_check = false;       ///< where no path is found: the feed check of the first wall (feed_check.hpp)
 };
 
 /// The tool rotation `--hold-orientation` names: the goal's, the start's, or roll,pitch,yaw in degrees.
@@ -70,6 +73,18 @@ void render_path(const Scene& scene, const PathResult& path, const std::filesyst
   std::cout << "wrote " << (dir / "path_sheet.png").string() << "\n";
   const PathVideo video = write_path_video(scene, picture, View::oblique, dir);
   std::cout << "wrote " << video.file.string() << " (" << video.codec << ", " << video.frames << " frames)\n";
+}
+
+/// `--feed-check`: whether the joints before the first wall can feed the arm back through it, from
+/// the first goal solution (feed_check.hpp, its default 2-degree lattice).
+std::string first_wall_feed(const Scene& scene) {
+  IkOptions ik;
+  ik.all = true;
+  const IkResult goals = solve_ik(scene, ik);
+  if (goals.solutions.empty()) return "no goal solution to check from";
+  std::cerr << "rrsim plan: feed check of the first wall (a 2-degree lattice of the joints before it)\n";
+  const FeedCheckOptions check;
+  return describe(scene, check_first_wall_feed(scene, goals.solutions.front().q, check), check);
 }
 
 int run_plan(const PlanOptions& options) {
@@ -112,7 +127,9 @@ int run_plan(const PlanOptions& options) {
   }
   std::cout << path_summary(scene, path);
   if (path.status != PathStatus::found) {
-    std::cerr << "rrsim: " << scene.source.string() << ": no path: " << path.failure << "\n";
+    std::string why = path.failure;
+    if (options.feed_check) why += "; feed check: " + first_wall_feed(scene);
+    std::cerr << "rrsim: " << scene.source.string() << ": no path: " << why << "\n";
     return 1;
   }
   if (!options.json.empty()) write_output(options.json, path_json(scene, path));
@@ -160,6 +177,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "moves, as it ramps into and out of the held rotation (default 20; 0: no limit, the wrist may "
                    "turn all the way within one segment)")
       ->check(CLI::Range(0.0, 1000.0));
+  plan->add_flag("--feed-check", options->feed_check,
+                 "where no path is found, also check whether the joints before the first wall can feed the arm "
+                 "back through it at all (a search over a 2-degree lattice of their angles from the first goal "
+                 "solution; it may take tens of seconds): blocked there, the scene very probably has no path");
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

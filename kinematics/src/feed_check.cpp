@@ -7,7 +7,7 @@
 #include <limits>
 #include <queue>
 #include <sstream>
-#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -65,76 +65,79 @@ FeedCheck check_first_wall_feed(const Scene& scene, const Eigen::VectorXd& goal,
   check.furthest_arc = first;
   for (int i = 1; i <= K; ++i) check.needed_arc += chain.lengths[static_cast<std::size_t>(i)];
 
-  // Mixed-radix node ids: joint j's index runs over lo[j]..hi[j] steps from the goal's angle.
-  std::vector<long> lo(static_cast<std::size_t>(K)), width(static_cast<std::size_t>(K)), radix(static_cast<std::size_t>(K));
-  long stride = 1;
+  // A node: each joint's steps from the goal's angle, within its limits.
+  using Node = std::vector<int>;
+  struct NodeHash {
+    std::size_t operator()(const Node& node) const {
+      std::size_t h = 1469598103934665603ull;
+      for (const int k : node) h = (h ^ static_cast<std::size_t>(static_cast<unsigned>(k))) * 1099511628211ull;
+      return h;
+    }
+  };
+  std::vector<int> lowest(static_cast<std::size_t>(K)), highest(static_cast<std::size_t>(K));
   for (int j = 0; j < K; ++j) {
     const JointLimit& limit = chain.limits[static_cast<std::size_t>(j)];
-    const std::size_t js = static_cast<std::size_t>(j);
-    lo[js] = -static_cast<long>(std::floor((goal[j] - limit.lower) / options.step + 1e-9));
-    width[js] = static_cast<long>(std::floor((limit.upper - goal[j]) / options.step + 1e-9)) - lo[js] + 1;
-    radix[js] = stride;
-    stride *= width[js];
+    lowest[static_cast<std::size_t>(j)] = -static_cast<int>(std::floor((goal[j] - limit.lower) / options.step + 1e-9));
+    highest[static_cast<std::size_t>(j)] = static_cast<int>(std::floor((limit.upper - goal[j]) / options.step + 1e-9));
   }
-  const auto index = [&](long id, int j) { return (id / radix[static_cast<std::size_t>(j)]) % width[static_cast<std::size_t>(j)]; };
   Eigen::VectorXd q = goal;
   const double keep = chain.radius + options.clearance;
+  std::vector<Segment> links(static_cast<std::size_t>(K));
   // The crossing arc at a node, or -1 where the node does not count.
-  const auto node_arc = [&](long id) {
-    for (int j = 0; j < K; ++j) q[j] = goal[j] + static_cast<double>(index(id, j) + lo[static_cast<std::size_t>(j)]) * options.step;
+  const auto node_arc = [&](const Node& node) {
+    for (int j = 0; j < K; ++j) q[j] = goal[j] + node[static_cast<std::size_t>(j)] * options.step;
     forward_kinematics(chain, ws, q);
-    std::vector<Segment> links;
-    for (int i = 1; i <= K; ++i) links.push_back({ws.points[static_cast<std::size_t>(i)], ws.points[static_cast<std::size_t>(i) + 1]});
+    for (int i = 1; i <= K; ++i) links[static_cast<std::size_t>(i) - 1] = {ws.points[static_cast<std::size_t>(i)], ws.points[static_cast<std::size_t>(i) + 1]};
     for (const Segment& link : links) {
       for (const NamedObstacle& o : scene.obstacles) {
         if (!keeps_distance(link, o.shape, keep)) return -1.0;
       }
     }
+    // Non-adjacent pairs of L0..LK, as the validity test takes them (L0 does not move).
+    const Segment base{ws.points[0], ws.points[1]};
     for (std::size_t a = 0; a < links.size(); ++a) {
+      if (a >= 1 && segment_segment_distance(base, links[a]).distance < 2.0 * chain.radius + options.clearance) return -1.0;
       for (std::size_t b = a + 2; b < links.size(); ++b) {
         if (segment_segment_distance(links[a], links[b]).distance < 2.0 * chain.radius + options.clearance) return -1.0;
       }
     }
-    // L0 (base to J1) against the links beyond it, as the validity test does.
-    const Segment base{ws.points[0], ws.points[1]};
-    for (std::size_t b = 1; b < links.size(); ++b) {
-      if (segment_segment_distance(base, links[b]).distance < 2.0 * chain.radius + options.clearance) return -1.0;
-    }
-    return crossing(wall, chain, ws, K).first;
+    // Clear of everything and not crossing the wall inside its extent on L1..LK: the crossing has
+    // gone past J(K+1), or the body has left the wall by an open end of a gap: out either way.
+    const double arc = crossing(wall, chain, ws, K).first;
+    return arc < 0.0 ? std::numeric_limits<double>::infinity() : arc;
   };
 
-  long goal_id = 0;
-  for (int j = 0; j < K; ++j) goal_id += -lo[static_cast<std::size_t>(j)] * radix[static_cast<std::size_t>(j)];
-  std::unordered_map<long, bool> seen;
-  std::priority_queue<std::pair<double, long>> open;  // furthest crossing first
-  const double goal_node_arc = node_arc(goal_id);
+  const Node goal_node(static_cast<std::size_t>(K), 0);
+  std::unordered_set<Node, NodeHash> seen{goal_node};
+  std::priority_queue<std::pair<double, Node>> open;  // furthest crossing first
+  const double goal_node_arc = node_arc(goal_node);
   check.nodes = 1;
-  seen.emplace(goal_id, true);
   if (goal_node_arc < 0.0) {  // the goal itself keeps no `clearance`: nothing to walk from
     check.verdict = FeedCheck::Verdict::blocked;
     return check;
   }
-  open.push({goal_node_arc, goal_id});
+  open.push({goal_node_arc, goal_node});
   while (!open.empty()) {
-    const auto [arc, id] = open.top();
+    const auto [arc, node] = open.top();
     open.pop();
-    check.furthest_arc = std::max(check.furthest_arc, arc);
+    check.furthest_arc = std::max(check.furthest_arc, std::min(arc, check.needed_arc));
     if (arc >= check.needed_arc - kReach) {
       check.verdict = FeedCheck::Verdict::feeds;
       return check;
     }
     for (int j = 0; j < K; ++j) {
-      const long at = index(id, j);
-      for (const long move : {-1L, 1L}) {
-        if (at + move < 0 || at + move >= width[static_cast<std::size_t>(j)]) continue;
-        const long next = id + move * radix[static_cast<std::size_t>(j)];
-        if (!seen.emplace(next, true).second) continue;
+      const std::size_t js = static_cast<std::size_t>(j);
+      for (const int move : {-1, 1}) {
+        Node next = node;
+        next[js] += move;
+        if (next[js] < lowest[js] || next[js] > highest[js]) continue;
+        if (!seen.insert(next).second) continue;
         if (++check.nodes > options.max_nodes) {
           check.verdict = FeedCheck::Verdict::gave_up;
           return check;
         }
         const double next_arc = node_arc(next);
-        if (next_arc >= 0.0) open.push({next_arc, next});
+        if (next_arc >= 0.0) open.push({next_arc, std::move(next)});
       }
     }
   }

@@ -13,6 +13,7 @@ def main():
     ap.add_argument("--samples", required=True)
     args = ap.parse_args()
     paper14 = os.path.join(args.samples, "paper14.yaml")
+    six = os.path.join(args.samples, "six.yaml")
     tmp = tempfile.mkdtemp()
     broken = os.path.join(tmp, "broken.yaml")
     with open(broken, "w") as f:
@@ -38,6 +39,9 @@ def main():
         (["export", paper14, "--urdf", os.path.join(tmp, "paper14.urdf")], 0, "14 revolute joints"),
         (["export", paper14, "--urdf", os.path.join(broken, "x.urdf")], 2, "x.urdf"),  # a file is no folder
         (["export", paper14], 2, "--urdf"),
+        # No path on six; the feed check says its first wall is not what blocks it.
+        (["plan", six, "--feed-check"], 1, "feed check: thin_hole (threaded by L4 at the goal, 0.448 m from J1): on "
+         "a 2-degree lattice of J1..J5 the crossing reaches J6 (0.65 m): those joints can feed it"),
     ]
     failed = 0
     for argv, status, needle in cases:

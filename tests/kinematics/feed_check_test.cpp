@@ -54,10 +54,11 @@ TEST(FeedCheck, BlocksAWallNearTheBaseItsJointsCannotFeed) {
 }
 
 // Where the pull-back gets through, the joints before the first wall feed it: seeds 25 (a thick
-// gap near the base) and 130 (a thin gap near the base), and the reference scenes.
+// gap near the base), 130 (a thin gap near the base) and 4 (a wall threaded by L16: a lattice of
+// 17 angles, more than a 64-bit number of nodes could index), and the reference scenes.
 TEST(FeedCheck, FeedsWhereThePullBackGetsThrough) {
   const FeedCheckOptions options = lattice_of(3.0);
-  for (const std::uint64_t seed : {25u, 130u}) {
+  for (const std::uint64_t seed : {25u, 130u, 4u}) {
     const GeneratedScene generated = generate_feasible_scene(seed);
     const FeedCheck check = check_first_wall_feed(generated.scene, first_goal(generated.scene), options);
     EXPECT_EQ(check.verdict, FeedCheck::Verdict::feeds) << "seed " << seed << ": " << describe(generated.scene, check, options);

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// Whether the joints before the first wall can feed the arm back through it: a search over a
-/// lattice of their angles, the evidence rrsim gives when the pull-back is stuck at that wall.
+/// lattice of their angles. Where the pull-back is stuck at that wall, a blocked verdict is
+/// evidence that the goal has no path at all (the plan benchmark reports it for the generated
+/// scenes it cannot plan).
 ///
 /// To come back out, the arm must slide through the first wall it threads: the point where its
 /// body crosses that wall's mid-plane (inside the wall's extent, so through an opening) has to
@@ -9,12 +11,12 @@
 /// crossing reaches joint J(K+1), only J1..JK (K = the threading link + 1) place the links that
 /// matter, L1..LK, so this is a question about K angles alone. The check walks a lattice of
 /// those angles, `step` apart and anchored at the goal, over the whole joint range: a node counts
-/// when L1..LK keep `clearance` from every obstacle and from each other (non-adjacent pairs) and
-/// cross the wall's mid-plane inside its extent; neighbours differ by one step in one angle.
-/// Best first (furthest crossing first) from the goal's node, it stops when the crossing reaches
-/// J(K+1), to within 1 cm (the joints can feed the arm that far; the check says no more) or when the goal's
-/// connected part of the lattice is exhausted (blocked: the crossing never gets further than
-/// `furthest_arc`).
+/// when L1..LK keep `clearance` from every obstacle and from each other (non-adjacent pairs);
+/// neighbours differ by one step in one angle. Best first (furthest crossing first) from the
+/// goal's node, it stops when the crossing reaches J(K+1) to within 1 cm, or L1..LK no longer
+/// cross the wall inside its extent (past J(K+1), or out by the open end of a gap): the joints can
+/// feed the arm that far, and the check says no more. Or it stops when the goal's connected part
+/// of the lattice is exhausted: blocked, the crossing never gets further than `furthest_arc`.
 ///
 /// Blocked is evidence, not proof: a way through gaps narrower than the lattice step is missed,
 /// and the mesh obstacles themselves are not checked (their primitives are, in Scene::obstacles).
