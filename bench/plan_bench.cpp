@@ -549,7 +549,7 @@ int main(int argc, char** argv) {
     // proximal joints cannot feed very probably has none. Evidence only (a lattice), so the
     // target's verdict above counts every scene.
     const int rest = generated.runs - generated.blocked;
-    std::printf("  without the %d scene(s) whose first wall the lattice blocks (very probably no path; evidence, not "
+    std::printf("  without the %d scene(s) whose first wall the lattice blocks (probably no path; evidence, not "
                 "proof): %d of %d planned (%.1f%%)\n",
                 generated.blocked, generated.success, rest, rest ? 100.0 * generated.success / rest : 0.0);
   }

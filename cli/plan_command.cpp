@@ -180,7 +180,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_flag("--feed-check", options->feed_check,
                  "where no path is found, also check whether the joints before the first wall can feed the arm "
                  "back through it at all (a search over a 2-degree lattice of their angles from the first goal "
-                 "solution; it may take tens of seconds): blocked there, the scene very probably has no path");
+                 "solution; it may take tens of seconds): blocked there, the arm very probably cannot come back "
+                 "out, though a lattice can miss a narrow way, more so with many joints before the wall");
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

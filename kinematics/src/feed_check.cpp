@@ -157,7 +157,7 @@ std::string describe(const Scene& scene, const FeedCheck& check, const FeedCheck
       break;
     case FeedCheck::Verdict::blocked:
       out << " the crossing gets no further than " << check.furthest_arc << " m, short of J" << check.joints + 1 << " at "
-          << check.needed_arc << " m: the arm very probably cannot be fed back through it";
+          << check.needed_arc << " m: no way found to feed the arm back through it";
       break;
     case FeedCheck::Verdict::gave_up:
       out << " the search gave up after " << check.nodes << " nodes with the crossing at " << check.furthest_arc << " m";

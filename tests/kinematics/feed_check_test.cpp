@@ -51,6 +51,7 @@ TEST(FeedCheck, BlocksAWallNearTheBaseItsJointsCannotFeed) {
   const std::string line = describe(scene, check, options);
   EXPECT_NE(line.find("wall1"), std::string::npos) << line;
   EXPECT_NE(line.find("J1..J5"), std::string::npos) << line;
+  EXPECT_NE(line.find("no way found"), std::string::npos) << line;
 }
 
 // Where the pull-back gets through, the joints before the first wall feed it: seeds 25 (a thick

@@ -19,8 +19,10 @@
 /// of the lattice is exhausted: blocked, the crossing never gets further than `furthest_arc`.
 ///
 /// Blocked is evidence, not proof: a way through gaps narrower than the lattice step is missed,
-/// and the mesh obstacles themselves are not checked (their primitives are, in Scene::obstacles).
-/// Not blocked proves nothing about the rest of the path.
+/// and the more angles the lattice has, the thinner the set it must follow (on generated seeds
+/// 1..400 it blocked one scene the pull-back plans, seed 225, whose wall is threaded by L9: ten
+/// angles). The mesh obstacles themselves are not checked (their primitives are, in
+/// Scene::obstacles). Not blocked proves nothing about the rest of the path.
 
 #include "rrsim/kinematics/scene.hpp"
 
