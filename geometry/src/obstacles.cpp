@@ -90,6 +90,11 @@ Vec3 wall_coordinates(const Wall& wall, const Vec3& p_W) {
   return {wall.u.dot(r), wall.v.dot(r), wall.normal.dot(r)};
 }
 
+bool inside_extent(const Wall& wall, const Vec3& p_W) {
+  const Vec3 c = wall_coordinates(wall, p_W);
+  return std::abs(c.x()) <= wall.size.x() / 2 && std::abs(c.y()) <= wall.size.y() / 2;
+}
+
 bool is_thick(const Wall& wall, const Opening& opening, double link_radius) {
   switch (wall.model) {
     case WallModel::thin:

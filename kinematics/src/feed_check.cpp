@@ -18,10 +18,6 @@ namespace {
 // body crosses on L(K+1) instead, which the lattice does not place.
 constexpr double kReach = 0.01;
 
-bool inside_extent(const Wall& wall, const Vec3& x) {
-  return std::abs(wall.u.dot(x - wall.center)) < 0.5 * wall.size.x() && std::abs(wall.v.dot(x - wall.center)) < 0.5 * wall.size.y();
-}
-
 /// Arc from J1 where links L1..L`last` first cross `wall`'s mid-plane inside its extent, going
 /// from J1's side to the other (ws: FK done), with the link it happens on; arc -1 when they do not.
 std::pair<double, int> crossing(const Wall& wall, const Chain& chain, const KinematicsWorkspace& ws, int last) {

@@ -45,11 +45,6 @@ struct WallPass {
   double lead = 0.0;
 };
 
-bool inside_extent(const Wall& wall, const Vec3& p) {
-  const Vec3 c = wall_coordinates(wall, p);
-  return std::abs(c.x()) <= wall.size.x() / 2 && std::abs(c.y()) <= wall.size.y() / 2;
-}
-
 /// The opening of `wall` nearest the in-plane point `x` (a gap by its u coordinate only).
 std::size_t nearest_opening(const Wall& wall, const Vec3& x) {
   const Vec3 c = wall_coordinates(wall, x);

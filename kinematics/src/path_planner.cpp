@@ -86,11 +86,6 @@ const Opening* nearest_opening(const Wall& wall, const Vec3& p) {
   return best;
 }
 
-bool inside_extent(const Wall& wall, const Vec3& p) {
-  const Vec3 c = wall_coordinates(wall, p);
-  return std::abs(c.x()) <= wall.size.x() / 2 && std::abs(c.y()) <= wall.size.y() / 2;
-}
-
 /// The planner's state for one scene.
 class Planner {
  public:

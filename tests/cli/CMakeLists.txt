@@ -59,12 +59,14 @@ add_test(NAME cli.bad_inputs
 set_tests_properties(cli.bad_inputs PROPERTIES TIMEOUT 600)
 
 # Same input, same options: byte-identical outputs (but the timing fields), any thread count.
+# Labelled slow: it runs every command twice, about 3 minutes under the sanitizers, whose suite
+# leaves it out (the same commands run there in the tests below); the Release suite runs it.
 file(GLOB determinism_meshes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/geometry/data/meshes/*.stl)
 add_test(NAME cli.determinism
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.py --rrsim $<TARGET_FILE:rrsim>
                  --samples ${PROJECT_SOURCE_DIR}/samples
                  --meshes ${determinism_meshes} ${PROJECT_SOURCE_DIR}/../shared/meshes/desk.obj)
-set_tests_properties(cli.determinism PROPERTIES TIMEOUT 900)
+set_tests_properties(cli.determinism PROPERTIES TIMEOUT 900 LABELS slow)
 
 add_test(NAME cli.exit_codes
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py

@@ -127,6 +127,16 @@ TEST(WallCoordinates, InvertWorldPlacement) {
   }
 }
 
+TEST(InsideExtent, HalfTheSizeEachWayInThePlaneAtAnyDistance) {
+  const Wall wall = make_wall(Vec3(1, 0, 0), Vec3::UnitX(), Vec3::UnitZ(), 0.05, Vec2(0.8, 0.6), {});
+  const auto at = [&](double u, double v, double s) { return Vec3(wall.center + u * wall.u + v * wall.v + s * wall.normal); };
+  EXPECT_TRUE(inside_extent(wall, at(0.0, 0.0, 0.0)));
+  EXPECT_TRUE(inside_extent(wall, at(0.39, -0.29, 5.0)));  // far from the plane, inside in it
+  EXPECT_TRUE(inside_extent(wall, at(-0.3999, 0.2999, 0.0)));  // just inside the corner
+  EXPECT_FALSE(inside_extent(wall, at(0.41, 0.0, 0.0)));
+  EXPECT_FALSE(inside_extent(wall, at(0.0, -0.31, 0.0)));
+}
+
 TEST(IsThick, FollowsTheDeclaredModelOrTheFortyFiveDegreeRule) {
   Wall wall = make_wall(Vec3::Zero(), Vec3::UnitX(), std::nullopt, 0.09, Vec2(1.2, 1.0),
                         {{OpeningType::hole, Vec2::Zero(), 0.045}});

@@ -92,6 +92,10 @@ Wall make_wall(const Vec3& center, const Vec3& normal, const std::optional<Vec3>
 /// In-plane and normal coordinates (u, v, s) of a world point relative to the wall.
 Vec3 wall_coordinates(const Wall& wall, const Vec3& p_W);
 
+/// Whether a world point lies within the wall's extent in its plane (|u| <= width / 2 and
+/// |v| <= height / 2), whatever its distance from the plane.
+bool inside_extent(const Wall& wall, const Vec3& p_W);
+
 /// Whether a crossing of `opening` by a link of `link_radius` behaves as thick:
 /// the declared model, or for `automatic` thick when the wall is thicker than
 /// twice the free play 2 (half_width - link_radius), i.e. when the steepest tilt a
