@@ -124,6 +124,11 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 19)
         return "PLY element " + shown(e.name) + " has an unusable count " + shown(count);
       e.count = std::stoull(count);
+      // assimp 5.2 sizes an element's buffer by its first declaration and writes a later one of
+      // the same name into it, past its end when that one is longer.
+      for (const Element& earlier : elements) {
+        if (earlier.name == e.name) return "PLY element " + shown(e.name) + " is declared twice";
+      }
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
       std::string type, entry;
