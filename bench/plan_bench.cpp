@@ -295,22 +295,25 @@ std::string reason_key(const std::string& failure) {
   return std::regex_replace(key, number, "#");
 }
 
-/// On a generated scene that was not planned: whether the joints before its first wall can feed
-/// the arm back through it at all, on a 2-degree lattice from its first goal solution
-/// (feed_check.hpp); counts it in numbers.blocked when they cannot. Returns the line to print.
-std::string check_feed(int seed, const rrsim::Scene& scene, GeneratedNumbers& numbers) {
+/// The feed check of a generated scene's first wall (feed_check.hpp, its default 2-degree
+/// lattice) from its first goal solution: the line to print, and whether the lattice blocks it.
+struct FeedLine {
+  std::string text;
+  bool blocked = false;
+};
+
+FeedLine check_feed(int seed, const rrsim::Scene& scene) {
   rrsim::IkOptions ik;
   ik.all = true;
   const rrsim::IkResult goals = rrsim::solve_ik(scene, ik);
-  std::string line = "seed " + std::to_string(seed) + ": ";
-  if (goals.solutions.empty()) return line + "no goal solution";
+  const std::string head = "seed " + std::to_string(seed) + ": ";
+  if (goals.solutions.empty()) return {head + "no goal solution", false};
   const rrsim::FeedCheckOptions options;
   const auto started = Clock::now();
   const rrsim::FeedCheck check = rrsim::check_first_wall_feed(scene, goals.solutions.front().q, options);
-  if (check.verdict == rrsim::FeedCheck::Verdict::blocked) ++numbers.blocked;
   char took[32];
   std::snprintf(took, sizeof took, " [%.1f s]", std::chrono::duration<double>(Clock::now() - started).count());
-  return line + rrsim::describe(scene, check, options) + took;
+  return {head + rrsim::describe(scene, check, options) + took, check.verdict == rrsim::FeedCheck::Verdict::blocked};
 }
 
 GeneratedNumbers run_generated(const Options& opt) {
@@ -339,17 +342,18 @@ GeneratedNumbers run_generated(const Options& opt) {
       if (result.status == rrsim::PathStatus::found) {
         ++numbers.success;
         if (opt.feed_check_all) {
-          GeneratedNumbers check;
-          const std::string line = check_feed(seed, generated.scene, check);
+          const FeedLine feed = check_feed(seed, generated.scene);
           ++numbers.planned_checked;
-          if (check.blocked > 0) {
+          if (feed.blocked) {
             ++numbers.planned_blocked;
-            feed_checks.push_back(line + " (planned: the check is wrong here)");
+            feed_checks.push_back(feed.text + " (planned: the check is wrong here)");
           }
         }
       } else {
         failure = result.status == rrsim::PathStatus::expired ? "time budget exhausted: " + result.failure : result.failure;
-        feed_checks.push_back(check_feed(seed, generated.scene, numbers));
+        const FeedLine feed = check_feed(seed, generated.scene);
+        if (feed.blocked) ++numbers.blocked;
+        feed_checks.push_back(feed.text);
       }
     } catch (const std::exception& e) {
       failure = std::string("threw: ") + e.what();
