@@ -29,7 +29,8 @@ std::string path_json(const Scene& scene, const PathResult& path) {
         {"joint_length", path.joint_length},
         {"tool_length", path.tool_length},
         {"duration", path.t.empty() ? 0.0 : path.t.back()},
-        {"motion_samples", path.motion_samples}}}};
+        {"motion_samples", path.motion_samples},
+        {"goal_extra_clearance", path.goal_extra_clearance}}}};
   if (path.orientation_held >= 0) {
     doc["stats"]["orientation_held"] = path.orientation_held;
     doc["stats"]["orientation_inner"] = path.orientation_inner;
@@ -88,6 +89,10 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
         << path.orientation_planned_deviation * 180.0 / M_PI << " deg as planned); a wrist joint turns at most "
         << path.orientation_wrist_rate << " rad per metre the wrist moves (" << path.orientation_planned_wrist_rate
         << " as planned), " << path.orientation_wrist_step * 180.0 / M_PI << " deg over one segment\n";
+  }
+  if (path.goal_extra_clearance > 0.0) {
+    out << "  to the goal solved again keeping " << 1000.0 * path.goal_extra_clearance
+        << " mm more clearance than the margin: no path came back from the scene's own goal solutions\n";
   }
   if (!path.pull_joint_stop.empty() && path.pull_joint == 0) {
     out << "  no joint pulled: " << path.pull_joint_stop << "\n";

@@ -1175,28 +1175,66 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   const auto started = Clock::now();
   if (!scene.start) throw std::invalid_argument("the scene has no start configuration");
   if (!scene.goal) throw std::invalid_argument("the scene has no goal");
-  // Every goal solution, largest clearance first: the first one a path reaches is taken.
   IkOptions ik_options;
   ik_options.all = true;
   ik_options.deadline = options.deadline;
-  const IkResult ik = solve_ik(scene, ik_options);
   PathResult result;
   result.method = to_string(options.method);
-  if (ik.expired) {
-    result.status = PathStatus::expired;
-    result.failure = ik.failure;
-  } else if (ik.solutions.empty()) {
-    result.status = PathStatus::no_goal;
-    result.failure = "no goal solution: " + ik.failure;
-  }
-  for (std::size_t k = 0; k < ik.solutions.size() && !ik.expired; ++k) {
-    PathResult attempt = plan_path(scene, ik.solutions[k].q, options);
-    const bool stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
-    if (k == 0 || stop) result = std::move(attempt);
+  // The goal solutions of the scene's margin, then those of each larger one (a goal that hugs an
+  // obstacle may leave no room to come back): every new one, largest clearance first, until a
+  // path reaches one. Where none does, the failure reported is the first goal's.
+  std::vector<Eigen::VectorXd> tried;
+  std::size_t own_solutions = 0;
+  std::vector<double> extras{0.0};
+  extras.insert(extras.end(), options.extra_goal_clearances.begin(), options.extra_goal_clearances.end());
+  for (const double extra : extras) {
+    Scene roomier;
+    if (extra > 0.0) {
+      roomier = scene;
+      roomier.solver.margin += extra;
+    }
+    const IkResult ik = solve_ik(extra > 0.0 ? roomier : scene, ik_options);
+    if (ik.expired) {
+      result.status = PathStatus::expired;
+      result.failure = ik.failure;
+      break;
+    }
+    if (extra == 0.0) {
+      own_solutions = ik.solutions.size();
+      if (ik.solutions.empty()) {
+        result.status = PathStatus::no_goal;
+        result.failure = "no goal solution: " + ik.failure;
+        break;
+      }
+    }
+    bool stop = false;
+    for (const IkSolution& solution : ik.solutions) {
+      const bool seen = std::any_of(tried.begin(), tried.end(), [&](const Eigen::VectorXd& q) {
+        return (q - solution.q).cwiseAbs().maxCoeff() < 1e-6;
+      });
+      if (seen) continue;
+      PathResult attempt = plan_path(scene, solution.q, options);
+      attempt.goal_extra_clearance = extra;
+      stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
+      if (tried.empty() || stop) result = std::move(attempt);
+      tried.push_back(solution.q);
+      if (stop) break;
+    }
     if (stop) break;
   }
-  if (result.status != PathStatus::found && result.status != PathStatus::expired && ik.solutions.size() > 1) {
-    result.failure += " (from the first of " + std::to_string(ik.solutions.size()) + " goal solutions; none connected)";
+  if (result.status == PathStatus::stuck && own_solutions > 0) {
+    std::ostringstream why;
+    why << " (from the first of " << own_solutions << " goal solution" << (own_solutions > 1 ? "s" : "");
+    if (tried.size() > own_solutions) {
+      why << " and " << tried.size() - own_solutions << " more solved again keeping";
+      for (std::size_t k = 0; k < options.extra_goal_clearances.size(); ++k) {
+        why << (k == 0 ? " " : k + 1 == options.extra_goal_clearances.size() ? " or " : ", ")
+            << 1000.0 * options.extra_goal_clearances[k];
+      }
+      why << " mm more clearance";
+    }
+    why << "; none connected)";
+    result.failure += why.str();
   }
   result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   return result;

@@ -187,6 +187,29 @@ TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
   }
 }
 
+// Goals with room (PathOptions::extra_goal_clearances): on generated seeds 308 (a thin hole, a
+// thick gap) and 334 (a thin and a thick hole, a pillar by the base) no path comes back from the
+// scene's own goal solutions, which keep the margin and little more; the same pose solved again
+// keeping more clearance is planned, by the pull-back, and its goal has that clearance.
+TEST(PathPlanner, GoalSolvedAgainWithRoomWhereTheScenesOwnLeaveNone) {
+  for (const std::uint64_t seed : {308u, 334u}) {
+    SCOPED_TRACE("generated seed " + std::to_string(seed));
+    const Scene scene = generate_feasible_scene(seed).scene;
+    PathOptions own_only;
+    own_only.extra_goal_clearances.clear();
+    const PathResult own = plan_path(scene, own_only);
+    EXPECT_EQ(own.status, PathStatus::stuck);
+    EXPECT_EQ(own.failure.find("more solved again"), std::string::npos) << own.failure;
+    const PathResult path = expect_valid_path(scene, PathOptions{});
+    if (path.waypoints.empty()) continue;
+    EXPECT_EQ(path.method, "pull-back");
+    EXPECT_GT(path.goal_extra_clearance, 0.0);
+    KinematicsWorkspace ws(scene.robot);
+    const ValidityReport goal = check_configuration(scene, ws, path.waypoints.back());
+    EXPECT_GE(goal.min_clearance, scene.solver.margin + path.goal_extra_clearance - 1e-9);
+  }
+}
+
 // The final proof may take a segment's proof from the search (the very same certify_motion call):
 // what it reports must be what certify_motion of every segment, made afresh, reports.
 TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {

@@ -43,6 +43,11 @@
 ///   that is not valid, a seeded random perturbation of it) and both halves recursively, to a
 ///   bounded depth; where that fails too, two random trees grown towards each other
 ///   (tree_connect.hpp).
+/// - Goals with room (PathOptions::extra_goal_clearances): where no path reaches any goal
+///   solution, the goal is solved again keeping more clearance from every obstacle than the
+///   scene's margin asks, each amount in turn, and each new solution is tried as above. A goal
+///   that hugs an obstacle (the IK keeps only the margin) can leave the arm no room to slide
+///   back past it; the same pose with the body a centimetre off the pillar often can.
 /// Events: between consecutive waypoints, each joint (and the tool tip) whose side of a wall's
 /// mid-plane changes inside the wall's extent: "J10 passed through wall2".
 
@@ -90,6 +95,9 @@ struct PathOptions {
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
   int perturbation_tries = 24;  ///< random midpoints tried per subdivision when the plain one fails
+  /// Metres of clearance beyond the scene's margin that the goal is solved again with, in turn,
+  /// where no path reaches the scene's own goal solutions; empty: none.
+  std::vector<double> extra_goal_clearances{0.006, 0.010, 0.015};
   int tree_checks = 20000;      ///< segment proofs of the random trees (tree_connect.hpp) where that connection fails; 0: none
   std::uint64_t seed = 1;       ///< of those perturbations
   /// The tool's rotation (R_WT) the wrist holds along the path where the obstacles allow it
@@ -137,11 +145,13 @@ struct PathResult {
   double pull_joint_retraction = 0.0;     ///< metres of retraction it drove before the slide took over
   int pull_joint_steps = 0;               ///< its steps: the waypoints just before the goal
   std::string pull_joint_stop;            ///< why it stopped pulling
+  double goal_extra_clearance = 0.0;      ///< metres beyond the scene's margin the goal was solved with (PathOptions::extra_goal_clearances; 0: the scene's own)
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
 
 /// Plans from scene.start to the scene's goal solutions (solve_ik with `all`), largest clearance
-/// first, taking the first one a path reaches. Throws std::invalid_argument when the scene has
+/// first, taking the first one a path reaches; where none is reached, to the goal solved again
+/// with each of PathOptions::extra_goal_clearances. Throws std::invalid_argument when the scene has
 /// no start or no goal, or the start is not valid.
 PathResult plan_path(const Scene& scene, const PathOptions& options = {});
 
