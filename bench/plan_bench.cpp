@@ -27,7 +27,7 @@
 // it is a failure. Success rate, median and 99th
 // percentile of the time over all runs (failures at the time they took), and the failures
 // grouped by their reason (numbers masked as #). On each scene not planned, the feed check of its
-// first wall (feed_check.hpp, 2-degree lattice from the first goal solution) says whether the
+// first wall (feed_check.hpp, 2-degree lattice from each goal the planner tries) says whether the
 // joints before that wall can feed the arm back through it at all; the scenes it blocks (very
 // probably without a path) are counted apart in a second line, the target's verdict counts all.
 // --feed-check-all runs the check on the planned scenes too, where it must block none.
@@ -296,23 +296,22 @@ std::string reason_key(const std::string& failure) {
 }
 
 /// The feed check of a generated scene's first wall (feed_check.hpp, its default 2-degree
-/// lattice) from its first goal solution: the line to print, and whether the lattice blocks it.
+/// lattice) from each goal the planner tries (path_goals()) until one feeds: the line to print, and
+/// whether the lattice blocks it from every goal.
 struct FeedLine {
   std::string text;
   bool blocked = false;
 };
 
 FeedLine check_feed(int seed, const rrsim::Scene& scene) {
-  rrsim::IkOptions ik;
-  ik.all = true;
-  const rrsim::IkResult goals = rrsim::solve_ik(scene, ik);
-  const std::string head = "seed " + std::to_string(seed) + ": ";
-  if (goals.solutions.empty()) return {head + "no goal solution", false};
+  std::vector<Eigen::VectorXd> goals;
+  for (const rrsim::PathGoal& goal : rrsim::path_goals(scene).goals) goals.push_back(goal.q);
   const rrsim::FeedCheckOptions options;
   const auto started = Clock::now();
-  const rrsim::FeedCheck check = rrsim::check_first_wall_feed(scene, goals.solutions.front().q, options);
+  const rrsim::FeedCheck check = rrsim::check_first_wall_feed(scene, goals, options);
   char took[32];
   std::snprintf(took, sizeof took, " [%.1f s]", std::chrono::duration<double>(Clock::now() - started).count());
+  const std::string head = "seed " + std::to_string(seed) + ": ";
   return {head + rrsim::describe(scene, check, options) + took, check.verdict == rrsim::FeedCheck::Verdict::blocked};
 }
 
@@ -385,7 +384,7 @@ GeneratedNumbers run_generated(const Options& opt) {
                 "verdict)\n", numbers.planned_blocked, numbers.planned_checked);
   }
   if (!feed_checks.empty()) {
-    std::printf("  feed check of the first wall where no path was found (feed_check.hpp, first goal solution):\n");
+    std::printf("  feed check of the first wall where no path was found (feed_check.hpp, from each goal the planner tries):\n");
     for (const std::string& line : feed_checks) std::printf("    %s\n", line.c_str());
   }
   return numbers;

@@ -76,15 +76,13 @@ void render_path(const Scene& scene, const PathResult& path, const std::filesyst
 }
 
 /// `--feed-check`: whether the joints before the first wall can feed the arm back through it, from
-/// the first goal solution (feed_check.hpp, its default 2-degree lattice).
-std::string first_wall_feed(const Scene& scene) {
-  IkOptions ik;
-  ik.all = true;
-  const IkResult goals = solve_ik(scene, ik);
-  if (goals.solutions.empty()) return "no goal solution to check from";
+/// the goals the planner tries (feed_check.hpp, its default 2-degree lattice).
+std::string first_wall_feed(const Scene& scene, const PathOptions& plan) {
+  std::vector<Eigen::VectorXd> goals;
+  for (const PathGoal& goal : path_goals(scene, plan).goals) goals.push_back(goal.q);
   std::cerr << "rrsim plan: feed check of the first wall (a 2-degree lattice of the joints before it)\n";
   const FeedCheckOptions check;
-  return describe(scene, check_first_wall_feed(scene, goals.solutions.front().q, check), check);
+  return describe(scene, check_first_wall_feed(scene, goals, check), check);
 }
 
 int run_plan(const PlanOptions& options) {
@@ -128,7 +126,7 @@ int run_plan(const PlanOptions& options) {
   std::cout << path_summary(scene, path);
   if (path.status != PathStatus::found) {
     std::string why = path.failure;
-    if (options.feed_check) why += "; feed check: " + first_wall_feed(scene);
+    if (options.feed_check) why += "; feed check: " + first_wall_feed(scene, plan);
     std::cerr << "rrsim: " << scene.source.string() << ": no path: " << why << "\n";
     return 1;
   }
@@ -179,9 +177,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(0.0, 1000.0));
   plan->add_flag("--feed-check", options->feed_check,
                  "where no path is found, also check whether the joints before the first wall can feed the arm "
-                 "back through it at all (a search over a 2-degree lattice of their angles from the first goal "
-                 "solution; it may take tens of seconds): blocked there, the arm very probably cannot come back "
-                 "out, though a lattice can miss a narrow way, more so with many joints before the wall");
+                 "back through it at all (a search over a 2-degree lattice of their angles from each goal the "
+                 "planner tries until one feeds; it may take tens of seconds to minutes): blocked from every one, "
+                 "the arm very probably cannot come back out, though a lattice can miss a narrow way, more so "
+                 "with many joints before the wall");
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

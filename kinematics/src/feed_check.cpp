@@ -39,10 +39,14 @@ std::pair<double, int> crossing(const Wall& wall, const Chain& chain, const Kine
 
 }  // namespace
 
-FeedCheck check_first_wall_feed(const Scene& scene, const Eigen::VectorXd& goal, const FeedCheckOptions& options) {
+namespace {
+
+/// The lattice search at options.step alone (check_first_wall_feed() looks again finer).
+FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const FeedCheckOptions& options) {
   const Chain& chain = scene.robot;
   const int n = chain.dof();
   FeedCheck check;
+  check.step = options.step;
   KinematicsWorkspace ws(chain);
   forward_kinematics(chain, ws, goal);
   // The first wall along the goal's body.
@@ -141,12 +145,51 @@ FeedCheck check_first_wall_feed(const Scene& scene, const Eigen::VectorXd& goal,
   return check;
 }
 
+}  // namespace
+
+FeedCheck check_first_wall_feed(const Scene& scene, const Eigen::VectorXd& goal, const FeedCheckOptions& options) {
+  FeedCheck check = lattice_feed(scene, goal, options);
+  if (check.verdict != FeedCheck::Verdict::blocked || options.refine_nodes <= 0) return check;
+  FeedCheckOptions finer = options;
+  finer.step = options.step / 2.0;
+  finer.max_nodes = options.refine_nodes;
+  FeedCheck fine = lattice_feed(scene, goal, finer);
+  fine.nodes += check.nodes;
+  if (fine.verdict == FeedCheck::Verdict::feeds) {
+    fine.finer = FeedCheck::Verdict::feeds;
+    return fine;
+  }
+  check.finer = fine.verdict;
+  check.nodes = fine.nodes;
+  return check;
+}
+
+FeedCheck check_first_wall_feed(const Scene& scene, const std::vector<Eigen::VectorXd>& goals,
+                                const FeedCheckOptions& options) {
+  FeedCheck first;
+  first.goals = 0;
+  long nodes = 0;
+  for (std::size_t k = 0; k < goals.size(); ++k) {
+    FeedCheck check = check_first_wall_feed(scene, goals[k], options);
+    nodes += check.nodes;
+    check.nodes = nodes;
+    check.goals = static_cast<int>(k) + 1;
+    check.goal = static_cast<int>(k);
+    if (check.verdict != FeedCheck::Verdict::blocked) return check;
+    if (k == 0) first = check;
+    first.goals = check.goals;
+    first.nodes = nodes;
+  }
+  return first;
+}
+
 std::string describe(const Scene& scene, const FeedCheck& check, const FeedCheckOptions& options) {
+  if (check.goals == 0) return "no goal to check from";
   if (check.verdict == FeedCheck::Verdict::no_wall) return "the goal threads no wall";
   std::ostringstream out;
   out.precision(3);
   out << scene.obstacles[check.wall].name << " (threaded by L" << check.link << " at the goal, " << check.goal_arc
-      << " m from J1): on a " << options.step * 180.0 / M_PI << "-degree lattice of J1..J" << check.joints;
+      << " m from J1): on a " << check.step * 180.0 / M_PI << "-degree lattice of J1..J" << check.joints;
   switch (check.verdict) {
     case FeedCheck::Verdict::feeds:
       out << " the crossing reaches J" << check.joints + 1 << " (" << check.needed_arc << " m): those joints can feed it";
@@ -161,7 +204,22 @@ std::string describe(const Scene& scene, const FeedCheck& check, const FeedCheck
     case FeedCheck::Verdict::no_wall:
       break;
   }
-  out << " (" << check.nodes << " nodes)";
+  out << " (" << check.nodes << " nodes";
+  if (check.finer == FeedCheck::Verdict::feeds) out << "; the " << 2.0 * check.step * 180.0 / M_PI << "-degree lattice was blocked";
+  if (check.finer == FeedCheck::Verdict::blocked) out << "; the " << 0.5 * check.step * 180.0 / M_PI << "-degree lattice agrees";
+  if (check.finer == FeedCheck::Verdict::gave_up) {
+    out << "; nor on the " << 0.5 * check.step * 180.0 / M_PI << "-degree lattice in its first " << options.refine_nodes << " nodes";
+  }
+  out << ")";
+  if (check.verdict == FeedCheck::Verdict::blocked && check.goals > 1) {
+    if (check.goals == 2) {
+      out << "; the same from the other goal the planner tries";
+    } else {
+      out << "; the same from each of the other " << check.goals - 1 << " goals the planner tries";
+    }
+  } else if (check.goal > 0) {
+    out << ", from goal " << check.goal + 1 << " of those the planner tries (blocked from the ones before)";
+  }
   return out.str();
 }
 

@@ -1171,62 +1171,92 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   return result;
 }
 
+namespace {
+
+/// The goal levels of path_goals(): the scene's own margin (0), then each extra clearance.
+std::vector<double> goal_levels(const PathOptions& options) {
+  std::vector<double> levels{0.0};
+  levels.insert(levels.end(), options.extra_goal_clearances.begin(), options.extra_goal_clearances.end());
+  return levels;
+}
+
+/// Appends to `goals` the goal solutions of `scene` solved keeping `extra` more clearance than its
+/// margin that it does not hold yet. False when the IK ran out of time or, at the scene's own
+/// margin, found none (goals.expired and goals.failure say so).
+bool add_goals(const Scene& scene, const PathOptions& options, double extra, PathGoals& goals) {
+  IkOptions ik_options;
+  ik_options.all = true;
+  ik_options.deadline = options.deadline;
+  Scene roomier;
+  if (extra > 0.0) {
+    roomier = scene;
+    roomier.solver.margin += extra;
+  }
+  const IkResult ik = solve_ik(extra > 0.0 ? roomier : scene, ik_options);
+  if (ik.expired) {
+    goals.expired = true;
+    goals.failure = ik.failure;
+    return false;
+  }
+  for (const IkSolution& solution : ik.solutions) {
+    const bool held = std::any_of(goals.goals.begin(), goals.goals.end(), [&](const PathGoal& goal) {
+      return (goal.q - solution.q).cwiseAbs().maxCoeff() < 1e-6;
+    });
+    if (!held) goals.goals.push_back({solution.q, extra});
+  }
+  if (extra == 0.0) {
+    goals.own = goals.goals.size();
+    if (goals.own == 0) goals.failure = ik.failure;
+  }
+  return !goals.goals.empty();
+}
+
+}  // namespace
+
+PathGoals path_goals(const Scene& scene, const PathOptions& options) {
+  PathGoals goals;
+  for (const double extra : goal_levels(options)) {
+    if (!add_goals(scene, options, extra, goals)) break;
+  }
+  return goals;
+}
+
 PathResult plan_path(const Scene& scene, const PathOptions& options) {
   const auto started = Clock::now();
   if (!scene.start) throw std::invalid_argument("the scene has no start configuration");
   if (!scene.goal) throw std::invalid_argument("the scene has no goal");
-  IkOptions ik_options;
-  ik_options.all = true;
-  ik_options.deadline = options.deadline;
   PathResult result;
   result.method = to_string(options.method);
-  // The goal solutions of the scene's margin, then those of each larger one (a goal that hugs an
-  // obstacle may leave no room to come back): every new one, largest clearance first, until a
-  // path reaches one. Where none does, the failure reported is the first goal's.
-  std::vector<Eigen::VectorXd> tried;
-  std::size_t own_solutions = 0;
-  std::vector<double> extras{0.0};
-  extras.insert(extras.end(), options.extra_goal_clearances.begin(), options.extra_goal_clearances.end());
-  for (const double extra : extras) {
-    Scene roomier;
-    if (extra > 0.0) {
-      roomier = scene;
-      roomier.solver.margin += extra;
-    }
-    const IkResult ik = solve_ik(extra > 0.0 ? roomier : scene, ik_options);
-    if (ik.expired) {
-      result.status = PathStatus::expired;
-      result.failure = ik.failure;
+  // The goals of path_goals(), each level solved only where no goal before it is reached (a goal
+  // that hugs an obstacle may leave the arm no room to come back). Where none is, the failure
+  // reported is the first goal's.
+  PathGoals goals;
+  std::size_t tried = 0;
+  bool stop = false;
+  for (const double extra : goal_levels(options)) {
+    if (stop) break;
+    if (!add_goals(scene, options, extra, goals)) {
+      if (goals.expired) {
+        result.status = PathStatus::expired;
+        result.failure = goals.failure;
+      } else if (goals.goals.empty()) {
+        result.status = PathStatus::no_goal;
+        result.failure = "no goal solution: " + goals.failure;
+      }
       break;
     }
-    if (extra == 0.0) {
-      own_solutions = ik.solutions.size();
-      if (ik.solutions.empty()) {
-        result.status = PathStatus::no_goal;
-        result.failure = "no goal solution: " + ik.failure;
-        break;
-      }
-    }
-    bool stop = false;
-    for (const IkSolution& solution : ik.solutions) {
-      const bool seen = std::any_of(tried.begin(), tried.end(), [&](const Eigen::VectorXd& q) {
-        return (q - solution.q).cwiseAbs().maxCoeff() < 1e-6;
-      });
-      if (seen) continue;
-      PathResult attempt = plan_path(scene, solution.q, options);
-      attempt.goal_extra_clearance = extra;
+    for (; tried < goals.goals.size() && !stop; ++tried) {
+      PathResult attempt = plan_path(scene, goals.goals[tried].q, options);
+      attempt.goal_extra_clearance = goals.goals[tried].extra_clearance;
       stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
-      if (tried.empty() || stop) result = std::move(attempt);
-      tried.push_back(solution.q);
-      if (stop) break;
+      if (tried == 0 || stop) result = std::move(attempt);
     }
-    if (stop) break;
   }
-  if (result.status == PathStatus::stuck && own_solutions > 0) {
+  if (result.status == PathStatus::stuck && goals.own > 0) {
     std::ostringstream why;
-    why << " (from the first of " << own_solutions << " goal solution" << (own_solutions > 1 ? "s" : "");
-    if (tried.size() > own_solutions) {
-      why << " and " << tried.size() - own_solutions << " more solved again keeping";
+    why << " (from the first of " << goals.own << " goal solution" << (goals.own > 1 ? "s" : "");
+    if (tried > goals.own) {
+      why << " and " << tried - goals.own << " more solved again keeping";
       for (std::size_t k = 0; k < options.extra_goal_clearances.size(); ++k) {
         why << (k == 0 ? " " : k + 1 == options.extra_goal_clearances.size() ? " or " : ", ")
             << 1000.0 * options.extra_goal_clearances[k];

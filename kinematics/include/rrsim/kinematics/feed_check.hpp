@@ -2,8 +2,9 @@
 /// @file
 /// Whether the joints before the first wall can feed the arm back through it: a search over a
 /// lattice of their angles. Where the pull-back is stuck at that wall, a blocked verdict is
-/// evidence that the goal has no path at all (the plan benchmark reports it for the generated
-/// scenes it cannot plan).
+/// evidence that the goal has no path at all, and blocked from every goal the planner tries
+/// (path_goals()) that the scene has none (the plan benchmark reports it for the generated scenes
+/// it cannot plan).
 ///
 /// To come back out, the arm must slide through the first wall it threads: the point where its
 /// body crosses that wall's mid-plane (inside the wall's extent, so through an opening) has to
@@ -18,10 +19,13 @@
 /// feed the arm that far, and the check says no more. Or it stops when the goal's connected part
 /// of the lattice is exhausted: blocked, the crossing never gets further than `furthest_arc`.
 ///
+/// Blocked, a lattice of half the step looks again for a bounded number of nodes
+/// (FeedCheckOptions::refine_nodes); where it finds the way, the joints feed.
+///
 /// Blocked is evidence, not proof: a way through gaps narrower than the lattice step is missed,
 /// and the more angles the lattice has, the thinner the set it must follow (on generated seeds
-/// 1..400 it blocked one scene the pull-back plans, seed 225, whose wall is threaded by L9: ten
-/// angles). The mesh obstacles themselves are not checked (their primitives are, in
+/// 1..400 the 2-degree lattice blocked one scene the pull-back plans, seed 225, whose wall is
+/// threaded by L9: ten angles; the 1-degree lattice feeds it). The mesh obstacles themselves are not checked (their primitives are, in
 /// Scene::obstacles). Not blocked proves nothing about the rest of the path.
 
 #include "rrsim/kinematics/scene.hpp"
@@ -29,6 +33,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 namespace rrsim {
 
@@ -37,6 +42,9 @@ struct FeedCheckOptions {
   double step = 2.0 * 3.14159265358979323846 / 180.0;  ///< radians between lattice nodes
   double clearance = 0.0;   ///< metres the links L1..LK keep from obstacles and each other at a node
   long max_nodes = 20000000;  ///< nodes it may evaluate before it gives up (then neither verdict)
+  /// Blocked at `step`: nodes a lattice of half the step may evaluate to find a way after all
+  /// (it feeds: the verdict is feeds; else blocked stands); 0: no second look.
+  long refine_nodes = 2000000;
 };
 
 /// What check_first_wall_feed() found.
@@ -49,11 +57,23 @@ struct FeedCheck {
   double goal_arc = 0.0;       ///< metres from J1 along the body where the goal crosses the wall
   double furthest_arc = 0.0;   ///< the furthest crossing the lattice reaches from the goal
   double needed_arc = 0.0;     ///< where J(K+1) is: reaching it, the joints feed the arm that far
-  long nodes = 0;              ///< lattice nodes evaluated
+  long nodes = 0;              ///< lattice nodes evaluated (over every goal checked)
+  double step = 0.0;           ///< radians: the lattice step of the verdict
+  /// Blocked at the options' step: what the lattice of half that step found within refine_nodes
+  /// (feeds: the verdict is feeds, at that step; no_wall: it was not tried).
+  Verdict finer = Verdict::no_wall;
+  int goals = 1;               ///< goals the verdict covers (the check over several goals below)
+  int goal = 0;                ///< the goal the other fields are from (0-based)
 };
 
 /// The lattice search above from goal configuration `goal` (radians) of `scene`.
 FeedCheck check_first_wall_feed(const Scene& scene, const Eigen::VectorXd& goal, const FeedCheckOptions& options = {});
+
+/// The check from each of `goals` in turn (those plan_path() tries: path_goals()) until one is
+/// not blocked, whose result it returns; where every one is blocked, the first one's. So blocked
+/// means blocked from every goal. No goals: Verdict::no_wall with `goals` 0.
+FeedCheck check_first_wall_feed(const Scene& scene, const std::vector<Eigen::VectorXd>& goals,
+                                const FeedCheckOptions& options = {});
 
 /// One line for a user: which wall and joints, and what the lattice found.
 std::string describe(const Scene& scene, const FeedCheck& check, const FeedCheckOptions& options);

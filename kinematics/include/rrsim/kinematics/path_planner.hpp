@@ -149,10 +149,29 @@ struct PathResult {
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
 
-/// Plans from scene.start to the scene's goal solutions (solve_ik with `all`), largest clearance
-/// first, taking the first one a path reaches; where none is reached, to the goal solved again
-/// with each of PathOptions::extra_goal_clearances. Throws std::invalid_argument when the scene has
-/// no start or no goal, or the start is not valid.
+/// A goal configuration that plan_path() tries.
+struct PathGoal {
+  Eigen::VectorXd q;             ///< radians
+  double extra_clearance = 0.0;  ///< metres beyond the scene's margin it was solved with
+};
+
+/// The goals plan_path() tries, in its order.
+struct PathGoals {
+  std::vector<PathGoal> goals;
+  std::size_t own = 0;   ///< the first `own` are the scene's own goal solutions
+  bool expired = false;  ///< the deadline passed while solving: `failure` says where
+  std::string failure;   ///< of the scene's own goal IK, when it found no solution
+};
+
+/// The goals of plan_path(scene, options), in its order: the scene's own goal solutions (solve_ik
+/// with `all`, largest clearance first), then, for each of options.extra_goal_clearances, the
+/// goal solved again keeping that much more clearance than the scene's margin, where its
+/// solutions are new. None when the scene's own IK finds none.
+PathGoals path_goals(const Scene& scene, const PathOptions& options = {});
+
+/// Plans from scene.start to the goals of path_goals(), taking the first one a path reaches (the
+/// goals with more clearance are solved only when none of the scene's own is reached). Throws
+/// std::invalid_argument when the scene has no start or no goal, or the start is not valid.
 PathResult plan_path(const Scene& scene, const PathOptions& options = {});
 
 /// Plans from scene.start to `goal_q` (a valid goal configuration).
