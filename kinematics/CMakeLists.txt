@@ -21,6 +21,8 @@ rrsim_add_layer(kinematics
     src/motion_certificate.cpp
     src/path_timing.cpp
     src/tool_orientation_hold.cpp
+    src/path_events.cpp
+    src/path_goals.cpp
     src/path_planner.cpp
     src/middle_configurations.cpp
     src/tree_connect.cpp

@@ -48,10 +48,10 @@
 ///   scene's margin asks, each amount in turn, and each new solution is tried as above. A goal
 ///   that hugs an obstacle (the IK keeps only the margin) can leave the arm no room to slide
 ///   back past it; the same pose with the body a centimetre off the pillar often can.
-/// Events: between consecutive waypoints, each joint (and the tool tip) whose side of a wall's
-/// mid-plane changes inside the wall's extent: "J10 passed through wall2".
+/// Events of the path: path_events.hpp.
 
 #include "rrsim/kinematics/deadline.hpp"
+#include "rrsim/kinematics/path_events.hpp"
 #include "rrsim/kinematics/path_timing.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
 
@@ -115,12 +115,6 @@ struct PathOptions {
 /// How planning ended.
 enum class PathStatus { found, no_goal, stuck, expired };
 
-/// Something that happened on the way to waypoint `index`.
-struct PathEvent {
-  std::size_t index = 0;
-  std::string text;
-};
-
 /// A planned path and what it took.
 struct PathResult {
   PathStatus status = PathStatus::stuck;
@@ -176,8 +170,5 @@ PathResult plan_path(const Scene& scene, const PathOptions& options = {});
 
 /// Plans from scene.start to `goal_q` (a valid goal configuration).
 PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options = {});
-
-/// The events of a path: joints and the tool tip changing sides of a wall inside its extent.
-std::vector<PathEvent> path_events(const Scene& scene, const std::vector<Eigen::VectorXd>& waypoints);
 
 }  // namespace rrsim
