@@ -1,4 +1,4 @@
-// The path-planning benchmark of issue 4: rrsim's planners (pull-back, waypoints) against
+// The path-planning benchmark of issue 4: rrsim's planners (pull-back, also shortened; waypoints) against
 // OMPL's RRTConnect and PRM (ompl_peer.hpp) on paper12, paper14 and six. Prints the rrsim
 // table, the OMPL table, the speed-ups and the issue's targets with PASS / MISS.
 //
@@ -256,13 +256,14 @@ struct SceneNumbers {
 
 void print_rrsim_row(const std::string& scene, const char* method, const RrsimRow& r) {
   if (!r.ran) {
-    std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s  %s\n", scene.c_str(), method, "no", "-", "-", "-", "-", "-",
-                "-", r.note.c_str());
+    std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s %7s  %s\n", scene.c_str(), method, "no", "-", "-", "-", "-",
+                "-", "-", "-", r.note.c_str());
     return;
   }
-  std::printf("%-8s %-10s %-7s %10.2f %4d %5zu %9.3f %9.3f %9.2f  %s\n", scene.c_str(), method,
+  std::printf("%-8s %-10s %-7s %10.2f %4d %5zu %9.3f %9.3f %9.2f %7.2f  %s\n", scene.c_str(), method,
               r.success() ? "yes" : (r.found ? "FALSE" : "no"), r.median_ms, r.runs, r.result.waypoints.size(),
-              r.result.joint_length, r.result.tool_length, r.result.min_clearance * 1e3, r.note.c_str());
+              r.result.joint_length, r.result.tool_length, r.result.min_clearance * 1e3,
+              r.result.t.empty() ? 0.0 : r.result.t.back(), r.note.c_str());
 }
 
 void print_ompl_row(const std::string& scene, const char* planner, const OmplRow& r, int seeds) {
@@ -426,9 +427,10 @@ int main(int argc, char** argv) {
   if (opt.samples) {
     std::vector<SceneNumbers> scenes;
     std::printf("\n== 1. rrsim plan_path (time: wall clock of the whole call, IK included, median; proven = every "
-                "segment\n      passes check_motion at 1 mm; length: joint space rad, tool tip m; clearance mm) ==\n");
-    std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s  %s\n", "scene", "method", "proven", "median ms", "runs", "wpts",
-                "joint rad", "tool m", "clear mm", "notes");
+                "segment\n      passes check_motion at 1 mm; length: joint space rad, tool tip m; clearance mm; duration s of\n"
+                "      the time stamps; shortened: the pull-back with --shorten) ==\n");
+    std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s %7s  %s\n", "scene", "method", "proven", "median ms", "runs",
+                "wpts", "joint rad", "tool m", "clear mm", "dur s", "notes");
     std::vector<rrsim::Scene> loaded;
     for (const std::string name : {"paper12", "paper14", "six"}) {
       loaded.push_back(load_sample(name));
@@ -438,6 +440,10 @@ int main(int argc, char** argv) {
       rrsim::PathOptions options;
       numbers.pull_back = run_rrsim(scene, options, opt.repeats);
       print_rrsim_row(name, "pull-back", numbers.pull_back);
+      // The same shortened (PathOptions::shorten): fewer stops for the proofs it costs.
+      options.shorten = true;
+      print_rrsim_row(name, "shortened", run_rrsim(scene, options, opt.repeats));
+      options.shorten = false;
       // The paper's pulling joint, chosen automatically (--pull-joint auto), for comparison.
       options.pull_joint = -1;
       const RrsimRow pulled = run_rrsim(scene, options, opt.repeats);

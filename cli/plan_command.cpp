@@ -36,6 +36,7 @@ struct PlanOptions {
   std::string pull_joint;        ///< J (1..n) or auto: the joint that pulls the arm back first; empty: none (the slide alone)
   double pull_step_deg = PathOptions{}.pull_joint_step * 180.0 / M_PI;
   bool feed_check = false;       ///< where no path is found: the feed check of the first wall (feed_check.hpp)
+  bool shorten = false;          ///< PathOptions::shorten
 };
 
 /// The tool rotation `--hold-orientation` names: the goal's, the start's, or roll,pitch,yaw in degrees.
@@ -106,6 +107,7 @@ int run_plan(const PlanOptions& options) {
   plan.deadline = deadline_after(options.timeout);
   if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
   plan.hold_wrist_turn_per_metre = options.hold_wrist_rate;
+  plan.shorten = options.shorten;
   if (!options.pull_joint.empty()) {
     if (options.method != PathMethod::pull_back) {
       throw InputError("command line", 0, "--pull-joint", "a pulling joint needs --method pull-back");
@@ -181,6 +183,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                  "planner tries until one feeds; it may take tens of seconds to minutes): blocked from every one, "
                  "the arm very probably cannot come back out, though a lattice can miss a narrow way, more so "
                  "with many joints before the wall");
+  plan->add_flag("--shorten", options->shorten,
+                 "after planning, replace runs of waypoints by straight segments proven to keep the path's own "
+                 "least clearance: fewer stops, a shorter path and duration (paper14: 78 -> 16 waypoints, 33 -> 14 "
+                 "s), for some tens of milliseconds of proofs");
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

@@ -24,6 +24,7 @@ rrsim_add_layer(kinematics
     src/path_events.cpp
     src/path_goals.cpp
     src/path_planner.cpp
+    src/path_shortcut.cpp
     src/middle_configurations.cpp
     src/tree_connect.cpp
     src/feed_check.cpp

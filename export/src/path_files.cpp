@@ -30,7 +30,8 @@ std::string path_json(const Scene& scene, const PathResult& path) {
         {"tool_length", path.tool_length},
         {"duration", path.t.empty() ? 0.0 : path.t.back()},
         {"motion_samples", path.motion_samples},
-        {"goal_extra_clearance", path.goal_extra_clearance}}}};
+        {"goal_extra_clearance", path.goal_extra_clearance},
+        {"shortened_from", path.shortened_from}}}};
   if (path.orientation_held >= 0) {
     doc["stats"]["orientation_held"] = path.orientation_held;
     doc["stats"]["orientation_inner"] = path.orientation_inner;
@@ -76,8 +77,9 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
     out << "no path (" << path.method << ", " << path.plan_us / 1000.0 << " ms)\n";
     return out.str();
   }
-  out << "path of " << path.waypoints.size() << " waypoints (" << path.method << ", " << path.plan_us / 1000.0
-      << " ms)\n";
+  out << "path of " << path.waypoints.size() << " waypoints (" << path.method;
+  if (path.shortened_from > 0) out << ", shortened from " << path.shortened_from;
+  out << ", " << path.plan_us / 1000.0 << " ms)\n";
   out << "  joint-space length " << path.joint_length << " rad, tool path " << path.tool_length << " m\n";
   out << "  min clearance " << path.min_clearance << " m measured at " << path.motion_samples
       << " configurations; the motion between them is proven to keep the margin of " << scene.solver.margin << " m\n";

@@ -4,6 +4,7 @@
 #include "rrsim/kinematics/constraint_equations.hpp"
 #include "rrsim/kinematics/middle_configurations.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
+#include "rrsim/kinematics/path_shortcut.hpp"
 #include "rrsim/kinematics/tool_orientation_hold.hpp"
 #include "rrsim/kinematics/tree_connect.hpp"
 
@@ -469,6 +470,28 @@ class Planner {
     return true;
   }
 
+  /// `path` shortened (PathOptions::shorten, path_shortcut.hpp): a straight segment replaces a run
+  /// of waypoints where certify_motion() proves it keeping at least the least clearance of the
+  /// path's own segments (as the search measures it: a mesh's conservative primitives stand for
+  /// it). Unchanged where a segment of `path` is not proven itself, or when the deadline passes.
+  std::vector<Eigen::VectorXd> shortened(const std::vector<Eigen::VectorXd>& path) {
+    report("shortening the path");
+    double floor = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const MotionCheck* kept = proofs_.find(scene_, path[k], path[k + 1], search_motion_);
+      const MotionCheck check = kept ? *kept : proofs_.certify(scene_, ws_, path[k], path[k + 1], search_motion_);
+      if (!check.valid) return path;
+      floor = std::min(floor, check.min_clearance);
+    }
+    std::vector<Eigen::VectorXd> shorter = shortcut_path(path, [&](std::size_t a, std::size_t b) {
+      if (out_of_time()) return false;
+      report("shortening the path");
+      const MotionCheck check = proofs_.certify(scene_, ws_, path[a], path[b], search_motion_);
+      return check.valid && check.min_clearance >= floor;
+    });
+    return expired_ ? path : shorter;
+  }
+
   std::string stuck() const { return stuck_; }
   /// Metres of retraction the pulling joint drove, and why it stopped (pull_by_joint()).
   double pulled() const { return pulled_; }
@@ -909,6 +932,11 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   } else if (found) {
     forward.front() = start;
     forward.back() = goal_q;
+    if (options.shorten) {
+      const std::size_t planned = forward.size();
+      forward = planner.shortened(forward);
+      if (forward.size() < planned) result.shortened_from = static_cast<int>(planned);
+    }
     if (options.hold_orientation) {
       OrientationHoldOptions hold_options;
       hold_options.motion = options.motion;

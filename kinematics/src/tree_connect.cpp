@@ -1,6 +1,7 @@
 #include "rrsim/kinematics/tree_connect.hpp"
 
 #include "rrsim/kinematics/motion_certificate.hpp"
+#include "rrsim/kinematics/path_shortcut.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -71,25 +72,6 @@ class Connector {
     return reaches ? Extension::reached : Extension::advanced;
   }
 
-  /// Joins each waypoint directly to the farthest later one a proven segment reaches.
-  std::vector<Eigen::VectorXd> shortcut(const std::vector<Eigen::VectorXd>& path) {
-    std::vector<Eigen::VectorXd> out{path.front()};
-    std::size_t k = 0;
-    while (k + 1 < path.size()) {
-      std::size_t next = k + 1;
-      for (std::size_t far = path.size() - 1; far > k + 1; --far) {
-        if (proven(path[k], path[far])) {
-          next = far;
-          break;
-        }
-        if (spent()) break;
-      }
-      out.push_back(path[next]);
-      k = next;
-    }
-    return out;
-  }
-
   std::string last_problem() const { return last_problem_; }
 
  private:
@@ -138,7 +120,7 @@ TreeConnectResult tree_connect(const Scene& scene, KinematicsWorkspace& ws, cons
         std::vector<Eigen::VectorXd> path = from_a.path_to(a_grows ? added : reached);
         std::vector<Eigen::VectorXd> rest = from_b.path_to(a_grows ? reached : added);
         path.insert(path.end(), rest.rbegin() + 1, rest.rend());
-        result.waypoints = connector.shortcut(path);
+        result.waypoints = shortcut_path(path, [&](std::size_t a, std::size_t b) { return connector.proven(path[a], path[b]); });
         result.found = true;
         return result;
       }

@@ -99,6 +99,12 @@ add_test(NAME cli.plan_passes_rrcheck.paper12_pull_joint
                  --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
                  --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --pull-joint auto)
 set_tests_properties(cli.plan_passes_rrcheck.paper12_pull_joint PROPERTIES TIMEOUT 300)
+# A shortened path (`--shorten`): its long straight segments too.
+add_test(NAME cli.plan_passes_rrcheck.paper12_shorten
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
+                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --shorten)
+set_tests_properties(cli.plan_passes_rrcheck.paper12_shorten PROPERTIES TIMEOUT 300)
 # The desk must get a path too; its goal lies beside the books, so the path may cross no wall.
 add_test(NAME cli.plan_passes_rrcheck.desk
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py

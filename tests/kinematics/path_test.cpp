@@ -9,6 +9,7 @@
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
+#include "rrsim/kinematics/path_shortcut.hpp"
 #include "rrsim/kinematics/scene_generator.hpp"
 #include "rrsim/kinematics/tree_connect.hpp"
 
@@ -229,6 +230,85 @@ TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
     }
     EXPECT_EQ(path.min_clearance, min_clearance);
     EXPECT_EQ(path.motion_samples, samples);
+  }
+}
+
+// Shortening (PathOptions::shorten) on the paper's scenes: the path keeps its ends and stays valid
+// by independent 1 mm samples, with under half the waypoints, no less clearance than the path it
+// shortens, less joint-space length and a shorter duration; the waypoints it keeps are the planned
+// path's own, in order.
+TEST(PathPlanner, ShortenedPathKeepsItsClearanceWithFewerWaypoints) {
+  for (const char* name : {"paper12", "paper14"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_sample(name);
+    const PathResult planned = plan_path(scene);
+    ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
+    EXPECT_EQ(planned.shortened_from, 0);
+    PathOptions options;
+    options.shorten = true;
+    const PathResult shortened = expect_valid_path(scene, options);
+    ASSERT_GE(shortened.waypoints.size(), 2u);
+    EXPECT_EQ(shortened.shortened_from, static_cast<int>(planned.waypoints.size()));
+    EXPECT_LT(2 * shortened.waypoints.size(), planned.waypoints.size());
+    EXPECT_GE(shortened.min_clearance, planned.min_clearance);
+    EXPECT_LT(shortened.joint_length, planned.joint_length);
+    EXPECT_LT(shortened.t.back(), planned.t.back());
+    std::size_t at = 0;
+    for (const Eigen::VectorXd& q : shortened.waypoints) {
+      while (at < planned.waypoints.size() && planned.waypoints[at] != q) ++at;
+      EXPECT_LT(at, planned.waypoints.size()) << "a waypoint the planned path does not have, or out of order";
+    }
+  }
+}
+
+/// Points 0..count-1 on a line (the first coordinate), as a path.
+std::vector<Eigen::VectorXd> numbered_path(int count) {
+  std::vector<Eigen::VectorXd> path;
+  for (int k = 0; k < count; ++k) path.push_back(Eigen::VectorXd::Constant(1, k));
+  return path;
+}
+
+std::vector<int> numbers(const std::vector<Eigen::VectorXd>& path) {
+  std::vector<int> out;
+  for (const Eigen::VectorXd& q : path) out.push_back(static_cast<int>(q[0]));
+  return out;
+}
+
+TEST(ShortcutPath, JumpsAsFarAsAccepted) {
+  const std::vector<Eigen::VectorXd> path = numbered_path(20);
+  int tests = 0;
+  const auto within_five = [&](std::size_t a, std::size_t b) {
+    ++tests;
+    EXPECT_LT(a + 1, b);
+    return b - a <= 5;
+  };
+  EXPECT_EQ(numbers(shortcut_path(path, within_five)), (std::vector<int>{0, 5, 10, 15, 19}));
+  // From each kept waypoint: reach 2, 4, 8 (refused), then 6 (refused), 5: about 2 log2 of the jump.
+  EXPECT_LE(tests, 5 * 4);
+}
+
+TEST(ShortcutPath, KeepsThePathWhereNothingIsAcceptedAndOnlyItsEndsWhereAllIs) {
+  const std::vector<Eigen::VectorXd> path = numbered_path(33);
+  EXPECT_EQ(numbers(shortcut_path(path, [](std::size_t, std::size_t) { return false; })), numbers(path));
+  int tests = 0;
+  const auto all = [&](std::size_t, std::size_t) { return ++tests > 0; };
+  EXPECT_EQ(numbers(shortcut_path(path, all)), (std::vector<int>{0, 32}));
+  EXPECT_LE(tests, 6);  // reach 2, 4, 8, 16, 32
+  EXPECT_EQ(numbers(shortcut_path(numbered_path(2), all)), (std::vector<int>{0, 1}));
+}
+
+// A refused segment between accepted ones: every segment of the result is accepted or the path's own.
+TEST(ShortcutPath, EverySegmentIsAcceptedOrThePathsOwn) {
+  const std::vector<Eigen::VectorXd> path = numbered_path(40);
+  const auto joins = [](std::size_t a, std::size_t b) { return !(a <= 7 && b >= 9 && b <= 12) && b - a <= 17; };
+  const std::vector<int> kept = numbers(shortcut_path(path, joins));
+  ASSERT_GE(kept.size(), 2u);
+  EXPECT_EQ(kept.front(), 0);
+  EXPECT_EQ(kept.back(), 39);
+  for (std::size_t k = 0; k + 1 < kept.size(); ++k) {
+    const auto a = static_cast<std::size_t>(kept[k]), b = static_cast<std::size_t>(kept[k + 1]);
+    EXPECT_LT(a, b);
+    EXPECT_TRUE(b == a + 1 || joins(a, b)) << a << " -> " << b;
   }
 }
 

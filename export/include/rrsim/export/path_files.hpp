@@ -10,7 +10,8 @@
 namespace rrsim {
 
 /// JSON text: format, scene, method, waypoints [{t, q}], events [{index, text}], min_clearance,
-/// and stats (plan_us, joint_length, tool_length, duration, motion_samples, goal_extra_clearance).
+/// and stats (plan_us, joint_length, tool_length, duration, motion_samples, goal_extra_clearance,
+/// shortened_from: the waypoints before PathOptions::shorten, 0 when it dropped none).
 std::string path_json(const Scene& scene, const PathResult& path);
 
 /// CSV text: a header `t,q1,...,qn` and one row per waypoint, radians.

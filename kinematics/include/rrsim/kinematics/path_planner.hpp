@@ -36,6 +36,8 @@
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
 ///   PathResult::method then says "waypoints". Its segments are checked by 1 mm samples; one that
 ///   certify_motion() then refuses is replaced by a connection (below) between its ends.
+/// - Shortened (PathOptions::shorten): runs of waypoints replaced by straight segments proven to keep
+///   the path's own least clearance (path_shortcut.hpp).
 /// - Held orientation (PathOptions::hold_orientation): after either method, the wrist turns the
 ///   tool to the chosen rotation at every waypoint where the motion stays proven
 ///   (tool_orientation_hold.hpp).
@@ -91,6 +93,10 @@ struct PathOptions {
   int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track
+  /// After planning, straight proven segments replace runs of waypoints where they keep at least
+  /// the path's own least clearance (path_shortcut.hpp): fewer stops, a shorter path and duration,
+  /// for the proofs it costs (paper14: about 40 ms more); before the held orientation.
+  bool shorten = false;
   bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
@@ -139,6 +145,7 @@ struct PathResult {
   double pull_joint_retraction = 0.0;     ///< metres of retraction it drove before the slide took over
   int pull_joint_steps = 0;               ///< its steps: the waypoints just before the goal
   std::string pull_joint_stop;            ///< why it stopped pulling
+  int shortened_from = 0;                 ///< waypoints before PathOptions::shorten dropped some (0: none dropped)
   double goal_extra_clearance = 0.0;      ///< metres beyond the scene's margin the goal was solved with (PathOptions::extra_goal_clearances; 0: the scene's own)
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };

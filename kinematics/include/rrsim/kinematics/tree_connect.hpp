@@ -10,7 +10,7 @@
 /// the joint limits. Each tree in turn extends its nearest node (Euclidean in joint space) towards
 /// the sample by at most `max_move` metres of robot motion (motion_bound()), then the other tree
 /// extends towards that new node until it reaches it or is blocked. Found: the tree path, then
-/// shortcut (every waypoint joined directly to the farthest later one a proven segment reaches).
+/// shortcut by proven segments (path_shortcut.hpp).
 
 #include "rrsim/kinematics/deadline.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
