@@ -17,6 +17,6 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_strin
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
 # The tests labelled slow (every assimp test model imported and modeled; the determinism test,
-# every command run twice) run in the Release suite only: under ASan they would take most of the
-# CI budget.
+# every command run twice; the variants of the checker tests, tests/cli/CMakeLists.txt) run in
+# the Release suite only: under ASan they would take most of the CI budget.
 ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow

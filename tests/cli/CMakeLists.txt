@@ -157,3 +157,16 @@ add_test(NAME cli.export_gltf
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export_gltf_test.py
                  --rrsim $<TARGET_FILE:rrsim> --probe $<TARGET_FILE:rrsim_mesh_probe>
                  --scene ${PROJECT_SOURCE_DIR}/samples/paper14.yaml)
+
+# Labelled slow (the Release suite only, not the sanitizers' run, scripts/sanitize.sh): variants of
+# the checker tests above whose time under the sanitizers is mostly rrsim's planner and Python's
+# checker again, some tens of seconds each, where the planner code they drive is run under the
+# sanitizers by the unit tests of the same options (tests/kinematics/path_test.cpp: the waypoints
+# method, the pulling joint, shortening, a stuck pull-back with its retries and fallbacks;
+# tool_orientation_hold_test.cpp) and the command itself by the paper12, paper14 and desk plan
+# tests, cli.exit_codes and cli.bad_inputs.
+set_property(TEST cli.plan_passes_rrcheck.six cli.plan_passes_rrcheck.paper14_waypoints
+                  cli.plan_passes_rrcheck.paper12_hold_orientation cli.plan_passes_rrcheck.paper12_pull_joint
+                  cli.plan_passes_rrcheck.paper12_shorten cli.agrees_with_rrcheck_random.paper12
+                  cli.agrees_with_rrcheck_random.paper14 cli.agrees_with_rrcheck_random.six
+             APPEND PROPERTY LABELS slow)
