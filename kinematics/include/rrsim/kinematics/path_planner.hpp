@@ -95,7 +95,7 @@ struct PathOptions {
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track
   /// After planning, straight proven segments replace runs of waypoints where they keep at least
   /// the path's own least clearance (path_shortcut.hpp): fewer stops, a shorter path and duration,
-  /// for the proofs it costs (paper14: about 40 ms more); before the held orientation.
+  /// for the proofs it costs (paper14: 13 -> 49 ms); before the held orientation.
   bool shorten = false;
   bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
   int max_depth = 8;            ///< of the connection's subdivision
