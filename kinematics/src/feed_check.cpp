@@ -3,7 +3,9 @@
 #include "rrsim/geometry/clearance.hpp"
 #include "rrsim/kinematics/forward_kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
 #include <sstream>
@@ -65,27 +67,41 @@ FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const Fe
   check.furthest_arc = first;
   for (int i = 1; i <= K; ++i) check.needed_arc += chain.lengths[static_cast<std::size_t>(i)];
 
-  // A node: each joint's steps from the goal's angle, within its limits.
-  using Node = std::vector<int>;
-  struct NodeHash {
-    std::size_t operator()(const Node& node) const {
-      std::size_t h = 1469598103934665603ull;
-      for (const int k : node) h = (h ^ static_cast<std::size_t>(static_cast<unsigned>(k))) * 1099511628211ull;
-      return h;
-    }
+  // A node: each joint's steps from the goal's angle, within its limits; the nodes seen are kept
+  // in one arena, K steps each, and named by their index in it.
+  std::vector<std::int16_t> arena;
+  const auto steps_of = [&](std::uint32_t id) { return arena.data() + static_cast<std::size_t>(id) * static_cast<std::size_t>(K); };
+  const auto node_hash = [&](std::uint32_t id) {
+    std::size_t h = 1469598103934665603ull;
+    const std::int16_t* steps = steps_of(id);
+    for (int j = 0; j < K; ++j) h = (h ^ static_cast<std::size_t>(static_cast<std::uint16_t>(steps[j]))) * 1099511628211ull;
+    return h;
+  };
+  const auto node_equal = [&](std::uint32_t a, std::uint32_t b) { return std::equal(steps_of(a), steps_of(a) + K, steps_of(b)); };
+  std::unordered_set<std::uint32_t, decltype(node_hash), decltype(node_equal)> seen(1024, node_hash, node_equal);
+  // Adds the node whose steps end the arena, unless it has been seen: then they are dropped.
+  const auto add_last = [&]() {
+    const auto id = static_cast<std::uint32_t>(arena.size() / static_cast<std::size_t>(K) - 1);
+    if (seen.insert(id).second) return true;
+    arena.resize(arena.size() - static_cast<std::size_t>(K));
+    return false;
   };
   std::vector<int> lowest(static_cast<std::size_t>(K)), highest(static_cast<std::size_t>(K));
   for (int j = 0; j < K; ++j) {
     const JointLimit& limit = chain.limits[static_cast<std::size_t>(j)];
     lowest[static_cast<std::size_t>(j)] = -static_cast<int>(std::floor((goal[j] - limit.lower) / options.step + 1e-9));
     highest[static_cast<std::size_t>(j)] = static_cast<int>(std::floor((limit.upper - goal[j]) / options.step + 1e-9));
+    // Steps are stored in 16 bits: a lattice finer than 2 pi / 32767 is cut to that many steps.
+    lowest[static_cast<std::size_t>(j)] = std::max(lowest[static_cast<std::size_t>(j)], -32767);
+    highest[static_cast<std::size_t>(j)] = std::min(highest[static_cast<std::size_t>(j)], 32767);
   }
   Eigen::VectorXd q = goal;
   const double keep = chain.radius + options.clearance;
   std::vector<Segment> links(static_cast<std::size_t>(K));
   // The crossing arc at a node, or -1 where the node does not count.
-  const auto node_arc = [&](const Node& node) {
-    for (int j = 0; j < K; ++j) q[j] = goal[j] + node[static_cast<std::size_t>(j)] * options.step;
+  const auto node_arc = [&](std::uint32_t id) {
+    const std::int16_t* steps = steps_of(id);
+    for (int j = 0; j < K; ++j) q[j] = goal[j] + steps[j] * options.step;
     forward_kinematics(chain, ws, q);
     for (int i = 1; i <= K; ++i) links[static_cast<std::size_t>(i) - 1] = {ws.points[static_cast<std::size_t>(i)], ws.points[static_cast<std::size_t>(i) + 1]};
     for (const Segment& link : links) {
@@ -107,18 +123,25 @@ FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const Fe
     return arc < 0.0 ? std::numeric_limits<double>::infinity() : arc;
   };
 
-  const Node goal_node(static_cast<std::size_t>(K), 0);
-  std::unordered_set<Node, NodeHash> seen{goal_node};
-  std::priority_queue<std::pair<double, Node>> open;  // furthest crossing first
-  const double goal_node_arc = node_arc(goal_node);
+  // Furthest crossing first; between equal crossings, the node whose steps come last in
+  // lexicographic order (a fixed order, so the search and its node count are reproducible).
+  using Entry = std::pair<double, std::uint32_t>;
+  const auto before = [&](const Entry& a, const Entry& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return std::lexicographical_compare(steps_of(a.second), steps_of(a.second) + K, steps_of(b.second), steps_of(b.second) + K);
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(before)> open(before);
+  arena.assign(static_cast<std::size_t>(K), 0);  // the goal's node
+  add_last();
+  const double goal_node_arc = node_arc(0);
   check.nodes = 1;
   if (goal_node_arc < 0.0) {  // the goal itself keeps no `clearance`: nothing to walk from
     check.verdict = FeedCheck::Verdict::blocked;
     return check;
   }
-  open.push({goal_node_arc, goal_node});
+  open.push({goal_node_arc, 0});
   while (!open.empty()) {
-    const auto [arc, node] = open.top();
+    const auto [arc, id] = open.top();
     open.pop();
     check.furthest_arc = std::max(check.furthest_arc, std::min(arc, check.needed_arc));
     if (arc >= check.needed_arc - kReach) {
@@ -128,16 +151,20 @@ FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const Fe
     for (int j = 0; j < K; ++j) {
       const std::size_t js = static_cast<std::size_t>(j);
       for (const int move : {-1, 1}) {
-        Node next = node;
-        next[js] += move;
-        if (next[js] < lowest[js] || next[js] > highest[js]) continue;
-        if (!seen.insert(next).second) continue;
+        const int moved = steps_of(id)[j] + move;
+        if (moved < lowest[js] || moved > highest[js]) continue;
+        const std::size_t from = static_cast<std::size_t>(id) * static_cast<std::size_t>(K);
+        arena.resize(arena.size() + static_cast<std::size_t>(K));
+        std::copy_n(arena.begin() + static_cast<std::ptrdiff_t>(from), K, arena.end() - K);
+        arena[arena.size() - static_cast<std::size_t>(K) + js] = static_cast<std::int16_t>(moved);
+        if (!add_last()) continue;
         if (++check.nodes > options.max_nodes) {
           check.verdict = FeedCheck::Verdict::gave_up;
           return check;
         }
+        const auto next = static_cast<std::uint32_t>(arena.size() / static_cast<std::size_t>(K) - 1);
         const double next_arc = node_arc(next);
-        if (next_arc >= 0.0) open.push({next_arc, std::move(next)});
+        if (next_arc >= 0.0) open.push({next_arc, next});
       }
     }
   }

@@ -71,6 +71,11 @@ set_tests_properties(cli.determinism PROPERTIES TIMEOUT 900 LABELS slow)
 add_test(NAME cli.exit_codes
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
                  --rrsim $<TARGET_FILE:rrsim> --samples ${PROJECT_SOURCE_DIR}/samples)
+# The slow cases: `plan six --feed-check` fails to plan (exit 1) after every retry, 5 s in Release
+# but 100 s under the sanitizers; labelled slow with the other variants at the end of this file.
+add_test(NAME cli.exit_codes_failing_plan
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.py
+                 --rrsim $<TARGET_FILE:rrsim> --samples ${PROJECT_SOURCE_DIR}/samples --slow)
 
 # Every path `rrsim plan` writes passes the independent checker (rrcheck samples it densely:
 # tens of seconds per path in Python).
@@ -169,4 +174,5 @@ set_property(TEST cli.plan_passes_rrcheck.six cli.plan_passes_rrcheck.paper14_wa
                   cli.plan_passes_rrcheck.paper12_hold_orientation cli.plan_passes_rrcheck.paper12_pull_joint
                   cli.plan_passes_rrcheck.paper12_shorten cli.agrees_with_rrcheck_random.paper12
                   cli.agrees_with_rrcheck_random.paper14 cli.agrees_with_rrcheck_random.six
+                  cli.exit_codes_failing_plan
              APPEND PROPERTY LABELS slow)

@@ -11,6 +11,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rrsim", required=True)
     ap.add_argument("--samples", required=True)
+    ap.add_argument("--slow", action="store_true",
+                    help="run the slow cases alone (a failing plan: seconds in Release, minutes under the sanitizers)")
     args = ap.parse_args()
     paper14 = os.path.join(args.samples, "paper14.yaml")
     six = os.path.join(args.samples, "six.yaml")
@@ -39,10 +41,15 @@ def main():
         (["export", paper14, "--urdf", os.path.join(tmp, "paper14.urdf")], 0, "14 revolute joints"),
         (["export", paper14, "--urdf", os.path.join(broken, "x.urdf")], 2, "x.urdf"),  # a file is no folder
         (["export", paper14], 2, "--urdf"),
+        (["plan", paper14, "--timeout", "0.001"], 1, "time budget of 0.001 s exhausted while "),  # solving or planning
+    ]
+    slow_cases = [
         # No path on six; the feed check says its first wall is not what blocks it.
         (["plan", six, "--feed-check"], 1, "feed check: thin_hole (threaded by L4 at the goal, 0.448 m from J1): on "
          "a 2-degree lattice of J1..J5 the crossing reaches J6 (0.65 m): those joints can feed it"),
     ]
+    if args.slow:
+        cases = slow_cases
     failed = 0
     for argv, status, needle in cases:
         run = subprocess.run([args.rrsim] + argv, capture_output=True, text=True)

@@ -39,7 +39,9 @@ namespace rrsim {
 
 /// Options of check_first_wall_feed().
 struct FeedCheckOptions {
-  double step = 2.0 * 3.14159265358979323846 / 180.0;  ///< radians between lattice nodes
+  /// Radians between lattice nodes; each angle's range is walked in at most 32767 steps either way
+  /// from the goal (so the whole range down to a step of about 0.011 degrees).
+  double step = 2.0 * 3.14159265358979323846 / 180.0;
   double clearance = 0.0;   ///< metres the links L1..LK keep from obstacles and each other at a node
   long max_nodes = 20000000;  ///< nodes it may evaluate before it gives up (then neither verdict)
   /// Blocked at `step`: nodes a lattice of half the step may evaluate to find a way after all
