@@ -13,17 +13,12 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DRRSIM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2
-asan_options="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
-# The tests labelled slow (every assimp test model imported and modeled; the determinism test,
-# every command run twice; the variants of the checker tests and the failing plan of six,
-# tests/cli/CMakeLists.txt) run in the Release suite only: under ASan they would take most of the
-# CI budget.
-# The unit tests run with every check, stack-use-after-return included. The command-line tests
-# (cli.*: rrsim run end to end, mostly on code the unit tests have already run) run without that
-# one check, which makes them up to 2.4 times slower (the desk's plan: 58 s against 24 s).
-ASAN_OPTIONS=${ASAN_OPTIONS:-$asan_options} \
-  ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow -E '^cli[.]'
-ASAN_OPTIONS=${ASAN_OPTIONS:-${asan_options/detect_stack_use_after_return=1/detect_stack_use_after_return=0}} \
-  ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow -R '^cli[.]'
+# The tests labelled slow (every assimp test model imported and modeled; the mutated meshes, which
+# the mesh fuzz target covers here; the determinism test, every command run twice; the variants of
+# the checker tests and the failing plan of six, tests/cli/CMakeLists.txt) run in the Release suite
+# only: under ASan they would take most of the CI budget. The command-line tests drop
+# stack-use-after-return detection (tests/cli/CMakeLists.txt); the unit tests keep every check.
+ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow

@@ -328,7 +328,7 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
     return a.report.min_clearance > b.report.min_clearance;
   });
   if (out.expired) {
-    out.failure = "solving the inverse kinematics (" + std::to_string(out.candidates) + " candidates converged)";
+    out.failure = "solving the inverse kinematics (" + std::to_string(out.candidates) + (out.candidates == 1 ? " candidate" : " candidates") + " converged)";
   } else if (out.solutions.empty()) {
     out.failure = (plan_failure.empty() ? "" : plan_failure + "; ") + best_problem;
   }

@@ -137,6 +137,7 @@ add_test(NAME cli.mesh_testmodels
                  --probe $<TARGET_FILE:rrsim_mesh_probe> --models /usr/share/assimp/models --timeout 30 --all-files)
 set_tests_properties(cli.mesh_testmodels PROPERTIES TIMEOUT 300)
 # Randomly mutated cubes in every format (fixed seed) are imported or refused, never crash or hang.
+# Labelled slow (below): under the sanitizers the mesh fuzz target does this, guided by coverage.
 add_test(NAME cli.mesh_mutations
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_mutations.py
                  --probe $<TARGET_FILE:rrsim_mesh_probe> --rrsim $<TARGET_FILE:rrsim>
@@ -174,5 +175,13 @@ set_property(TEST cli.plan_passes_rrcheck.six cli.plan_passes_rrcheck.paper14_wa
                   cli.plan_passes_rrcheck.paper12_hold_orientation cli.plan_passes_rrcheck.paper12_pull_joint
                   cli.plan_passes_rrcheck.paper12_shorten cli.agrees_with_rrcheck_random.paper12
                   cli.agrees_with_rrcheck_random.paper14 cli.agrees_with_rrcheck_random.six
-                  cli.exit_codes_failing_plan
+                  cli.exit_codes_failing_plan cli.mesh_mutations
              APPEND PROPERTY LABELS slow)
+
+# Under AddressSanitizer (scripts/sanitize.sh), the command-line tests run rrsim end to end, mostly
+# on code the unit tests have already run with every check: they leave out stack-use-after-return
+# detection, which makes them up to 2.4 times slower (the desk's plan: 58 s against 24 s). A later
+# flag in ASAN_OPTIONS overrides an earlier one; binaries without ASan ignore the variable.
+get_property(cli_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${cli_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION
+             "ASAN_OPTIONS=string_append::detect_stack_use_after_return=0")
