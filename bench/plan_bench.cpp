@@ -547,8 +547,10 @@ int main(int argc, char** argv) {
                 kSpeedupOverOmpl, verdict(speed_pass));
   }
   if (opt.generated > 0) {
-    std::printf("\n== 4. Generated feasible scenes with a start, seeds 1..%d, pull-back, %.3g s budget each ==\n",
-                opt.generated, opt.generated_seconds);
+    const std::string seeds = opt.generated_seeds.empty() ? "seeds 1.." + std::to_string(opt.generated)
+                                                          : std::to_string(opt.generated) + (opt.generated == 1 ? " seed given" : " seeds given");
+    std::printf("\n== 4. Generated feasible scenes with a start, %s, pull-back, %.3g s budget each ==\n", seeds.c_str(),
+                opt.generated_seconds);
     std::fflush(stdout);
     const GeneratedNumbers generated = run_generated(opt);
     const double percent = generated.runs ? 100.0 * generated.success / generated.runs : 0.0;
