@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds rrsim and its tests with AddressSanitizer and UndefinedBehaviorSanitizer (gcc, -O1,
 # line tables only: -g1 keeps file:line in the reports and compiles in about half the time of -g;
-# benchmarks off) and runs the whole test suite; any sanitizer report fails the run.
+# benchmarks off) and runs the test suite but for the tests labelled slow (below); any sanitizer
+# report fails the run.
 #
 #   scripts/sanitize.sh [BUILD_DIR]   (default: build-asan)
 set -euo pipefail
