@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds rrsim and its tests with AddressSanitizer and UndefinedBehaviorSanitizer (gcc, -O1,
 # line tables only: -g1 keeps file:line in the reports and compiles in about half the time of -g;
-# benchmarks off) and runs the test suite but for the tests labelled slow (below); any sanitizer
-# report fails the run.
+# benchmarks off; the GoogleTest files themselves without UBSan, which doubles their compile time:
+# tests/CMakeLists.txt) and runs the test suite but for the tests labelled slow (below); any
+# sanitizer report fails the run.
 #
 #   scripts/sanitize.sh [BUILD_DIR]   (default: build-asan)
 set -euo pipefail
@@ -12,7 +13,7 @@ flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recove
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DRRSIM_BUILD_BENCHMARKS=OFF >/dev/null
+  -DRRSIM_TEST_COMPILE_OPTIONS=-fno-sanitize=undefined -DRRSIM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j2
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}

@@ -1,10 +1,17 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Compile options for the GoogleTest files only, not for the code they test. scripts/sanitize.sh
+# gives -fno-sanitize=undefined: UBSan's checks double the time gcc takes over a test file (mostly
+# the expansion of the assertion macros), while the library and the command, where the code under
+# test is, keep them.
+set(RRSIM_TEST_COMPILE_OPTIONS "" CACHE STRING "Compile options of the GoogleTest files only")
+
 # rrsim_add_test(NAME SOURCES ... LIBS ...): one GoogleTest binary, its cases registered with CTest.
 function(rrsim_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${RRSIM_TEST_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main rrsim_warnings)
   target_compile_definitions(${name} PRIVATE
       RRSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -266,8 +266,7 @@ SolveResult solve_semi_analytic(const Chain& chain, const ConstraintEquations& e
       return result;
     }
     ws.swept = result.q;
-    const SweepReport report =
-        sweep_once(chain, equations, plan, ws.kinematics, ws.swept, sweep == 0 ? options.first_branches : none);
+    sweep_once(chain, equations, plan, ws.kinematics, ws.swept, sweep == 0 ? options.first_branches : none);
     // Anderson mixing on the fixed point of q -> G(q): f = G(q) - q, combine the last `depth` steps.
     Eigen::VectorXd& f = ws.step;
     f = ws.swept - result.q;
