@@ -1,5 +1,6 @@
 #include "rrsim/kinematics/analytic/obstacle_constraints.hpp"
 
+#include "instance_count.hpp"
 #include "scan.hpp"
 
 #include <gtest/gtest.h>
@@ -11,13 +12,14 @@ namespace {
 
 using testing::all_matched;
 using testing::angle_distance;
+using testing::instance_count;
 using testing::random_angle;
 using testing::random_perpendicular;
 using testing::random_point;
 using testing::random_unit;
 using testing::scan_roots;
 
-constexpr int kInstances = 1500;
+constexpr int kInstances = instance_count(1500);
 constexpr int kScanSamples = 20000;
 
 struct OneJointCase {

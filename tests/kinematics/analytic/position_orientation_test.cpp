@@ -1,6 +1,7 @@
 #include "rrsim/kinematics/analytic/obstacle_constraints.hpp"
 #include "rrsim/kinematics/analytic/position_orientation.hpp"
 
+#include "instance_count.hpp"
 #include "scan.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@ namespace rrsim::analytic {
 namespace {
 
 using testing::angle_distance;
+using testing::instance_count;
 using testing::random_angle;
 using testing::random_perpendicular;
 using testing::random_point;
@@ -79,7 +81,8 @@ std::vector<double> reference_roots(const JointLine& i, const JointLine& j, cons
 TEST(PositionThreeJoints, RandomLinesAllBranchesNoneMissed) {
   std::mt19937 rng(21);
   int branches = 0;
-  for (int trial = 0; trial < 1000; ++trial) {
+  const int trials = instance_count(1000);
+  for (int trial = 0; trial < trials; ++trial) {
     const JointLine i{random_point(rng), random_unit(rng)};
     const JointLine j{random_point(rng), random_unit(rng)};
     const JointLine k{random_point(rng), random_unit(rng)};
@@ -103,7 +106,7 @@ TEST(PositionThreeJoints, RandomLinesAllBranchesNoneMissed) {
     }
     branches += solutions.count;
   }
-  EXPECT_GT(branches, 2000);
+  EXPECT_GT(branches, 2 * trials);
 }
 
 TEST(PositionThreeJoints, DegenerateAxes) {
