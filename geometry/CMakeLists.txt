@@ -1,6 +1,7 @@
 find_package(CGAL 5.5 REQUIRED)
 rrsim_add_layer(geometry
   SOURCES
+    src/number_text.cpp
     src/obstacles.cpp
     src/segment_distance.cpp
     src/ball_distance.cpp

@@ -11,6 +11,9 @@
 #   scripts/fuzz.sh [BUILD_DIR] [SECONDS_PER_TARGET] [TARGET ...]   (defaults: build-fuzz, 45, all)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Ninja for a new build tree (a tree configured before keeps its generator): it compiles a target's
+# files while the libraries it links are still being built, which make does not.
+export CMAKE_GENERATOR=${CMAKE_GENERATOR:-Ninja}
 build=${1:-build-fuzz}
 seconds=${2:-45}
 seed=${FUZZ_SEED:-1}

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake ninja-build pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libassimp-dev libopencv-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev

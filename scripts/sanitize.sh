@@ -8,6 +8,9 @@
 #   scripts/sanitize.sh [BUILD_DIR]   (default: build-asan)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Ninja for a new build tree (a tree configured before keeps its generator): it compiles a target's
+# files while the libraries it links are still being built, which make does not.
+export CMAKE_GENERATOR=${CMAKE_GENERATOR:-Ninja}
 build=${1:-build-asan}
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -39,18 +39,18 @@ const char* elementary_kind(const NamedObstacle& obstacle) {
 }
 
 /// JSON-safe number: infinities (no obstacle, no pair) become null.
-nlohmann::json number(double value) {
+nlohmann::json json_number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
 nlohmann::json report_json(const Scene& scene, const ValidityReport& report) {
   nlohmann::json clearances = nlohmann::json::array();
   for (const ObstacleClearance& c : report.obstacles) {
-    clearances.push_back({{"obstacle", scene.obstacles[c.obstacle].name}, {"clearance", number(c.clearance)},
+    clearances.push_back({{"obstacle", scene.obstacles[c.obstacle].name}, {"clearance", json_number(c.clearance)},
                           {"link", c.link}, {"t", c.t}});
   }
   for (const ObstacleClearance& c : report.meshes) {
-    clearances.push_back({{"obstacle", scene.meshes[c.obstacle].name}, {"mesh", true}, {"clearance", number(c.clearance)},
+    clearances.push_back({{"obstacle", scene.meshes[c.obstacle].name}, {"mesh", true}, {"clearance", json_number(c.clearance)},
                           {"link", c.link}});
   }
   nlohmann::json passages = nlohmann::json::array();
@@ -63,9 +63,9 @@ nlohmann::json report_json(const Scene& scene, const ValidityReport& report) {
   return {{"valid", report.valid},
           {"position_error", report.position_error},
           {"orientation_error", report.orientation_error},
-          {"min_clearance", number(report.min_clearance)},
+          {"min_clearance", json_number(report.min_clearance)},
           {"clearances", clearances},
-          {"self_clearance", number(report.self_clearance)},
+          {"self_clearance", json_number(report.self_clearance)},
           {"self_pair", {report.self_pair_first, report.self_pair_second}},
           {"joints_out_of_limits", limits},
           {"passages", passages},

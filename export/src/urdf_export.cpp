@@ -1,19 +1,15 @@
 #include "rrsim/export/urdf_export.hpp"
 
-#include <charconv>
+#include "rrsim/geometry/number_text.hpp"
+
 #include <sstream>
 
 namespace rrsim {
 namespace {
 
-// Shortest text that reads back to the same double, so that export then import is exact.
-std::string number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+std::string triple(const Eigen::Vector3d& v) {
+  return shortest_number(v.x()) + " " + shortest_number(v.y()) + " " + shortest_number(v.z());
 }
-
-std::string triple(const Eigen::Vector3d& v) { return number(v.x()) + " " + number(v.y()) + " " + number(v.z()); }
 
 std::string escaped(const std::string& text) {
   std::string out;
@@ -44,10 +40,10 @@ std::string escaped(const std::string& text) {
 // A link of length 0 is a sphere: the capsule of a zero-length segment.
 std::string link_geometry(double length, double radius) {
   if (length > 0.0) {
-    return "<origin xyz=\"0 0 " + number(length / 2) + "\" rpy=\"0 0 0\"/><geometry><cylinder radius=\"" +
-           number(radius) + "\" length=\"" + number(length) + "\"/></geometry>";
+    return "<origin xyz=\"0 0 " + shortest_number(length / 2) + "\" rpy=\"0 0 0\"/><geometry><cylinder radius=\"" +
+           shortest_number(radius) + "\" length=\"" + shortest_number(length) + "\"/></geometry>";
   }
-  return "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><geometry><sphere radius=\"" + number(radius) + "\"/></geometry>";
+  return "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><geometry><sphere radius=\"" + shortest_number(radius) + "\"/></geometry>";
 }
 
 void write_link(std::ostream& out, int i, double length, double radius) {
@@ -85,10 +81,10 @@ std::string chain_to_urdf(const Chain& chain, const std::string& robot_name) {
     out << "  <joint name=\"joint" << i << "\" type=\"revolute\">\n"
         << "    <parent link=\"link" << i - 1 << "\"/>\n"
         << "    <child link=\"link" << i << "\"/>\n"
-        << "    <origin xyz=\"0 0 " << number(chain.lengths[i - 1]) << "\" rpy=\"0 0 0\"/>\n"
+        << "    <origin xyz=\"0 0 " << shortest_number(chain.lengths[i - 1]) << "\" rpy=\"0 0 0\"/>\n"
         << "    <axis xyz=\"" << triple(axis_vector(chain.axes[i - 1])) << "\"/>\n"
         // URDF requires effort and velocity; rrsim has no dynamics, so these are placeholders.
-        << "    <limit lower=\"" << number(limit.lower) << "\" upper=\"" << number(limit.upper)
+        << "    <limit lower=\"" << shortest_number(limit.lower) << "\" upper=\"" << shortest_number(limit.upper)
         << "\" effort=\"100\" velocity=\"1\"/>\n"
         << "  </joint>\n";
     write_link(out, i, chain.lengths[i], chain.radius);

@@ -3,10 +3,11 @@
 
 #include "rrsim/geometry/obstacles.hpp"
 
+#include "rrsim/geometry/number_text.hpp"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -16,26 +17,8 @@ namespace {
 // Below this sine between up and the normal the projected up has no reliable direction.
 constexpr double kParallelSine = 1e-9;
 
-std::string format_vector(const Vec3& v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << '[' << v.x() << ", " << v.y() << ", " << v.z() << ']';
-  return out.str();
-}
-
-std::string format_vector(const Vec2& v) {
-  std::ostringstream out;
-  out.precision(17);
-  out << '[' << v.x() << ", " << v.y() << ']';
-  return out.str();
-}
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
+// Messages show the exact value that was given.
+constexpr int kAllDigits = 17;
 
 }  // namespace
 
@@ -44,32 +27,32 @@ Wall make_wall(const Vec3& center, const Vec3& normal, const std::optional<Vec3>
   const double normal_length = normal.norm();
   if (!std::isfinite(normal_length) || normal_length == 0.0) {
     throw std::invalid_argument("make_wall: the normal must be finite and non-zero, got " +
-                                format_vector(normal));
+                                format_vector(normal, kAllDigits));
   }
   if (!std::isfinite(thickness) || thickness < 0.0) {
     throw std::invalid_argument("make_wall: the thickness must be finite and >= 0 m, got " +
-                                format_number(thickness));
+                                format_number(thickness, kAllDigits));
   }
   if (!size.allFinite() || !(size.x() > 0.0 && size.y() > 0.0)) {
     throw std::invalid_argument("make_wall: the size must be finite and > 0 m, got " +
-                                format_vector(size));
+                                format_vector(size, kAllDigits));
   }
   if (!center.allFinite()) {
     throw std::invalid_argument("make_wall: the center must be finite, got " +
-                                format_vector(center));
+                                format_vector(center, kAllDigits));
   }
   const Vec3 n = normal / normal_length;
   const Vec3 up = up_hint ? *up_hint : (std::abs(n.z()) >= 0.9 ? Vec3::UnitX() : Vec3::UnitZ());
   const double up_length = up.norm();
   if (!std::isfinite(up_length) || up_length == 0.0) {
     throw std::invalid_argument("make_wall: the up direction must be finite and non-zero, got " +
-                                format_vector(up));
+                                format_vector(up, kAllDigits));
   }
   const Vec3 in_plane = up / up_length - n * (up.dot(n) / up_length);
   const double sine = in_plane.norm();
   if (sine <= kParallelSine) {
-    throw std::invalid_argument("make_wall: the up direction " + format_vector(up) +
-                                " is parallel to the normal " + format_vector(normal));
+    throw std::invalid_argument("make_wall: the up direction " + format_vector(up, kAllDigits) +
+                                " is parallel to the normal " + format_vector(normal, kAllDigits));
   }
   // Projecting once more removes the normal component that cancellation leaves in a steep up.
   const Vec3 v = in_plane / sine;

@@ -20,7 +20,6 @@ namespace rrsim {
 namespace {
 
 using detail::Field;
-using detail::format_number;
 using detail::Mapping;
 
 namespace fs = std::filesystem;

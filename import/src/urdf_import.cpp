@@ -1,5 +1,6 @@
 #include "rrsim/import/urdf_import.hpp"
 
+#include "rrsim/geometry/number_text.hpp"
 #include "rrsim/import/input_error.hpp"
 
 #include <console_bridge/console.h>
@@ -24,13 +25,6 @@ namespace {
 // Files written by hand or by xacro carry values like 0.1 * sin(pi) ~ 1e-17 where they mean 0:
 // a sideways offset or a rotation this small is taken as none.
 constexpr double kTolerance = 1e-9;
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << (value == 0.0 ? 0.0 : value);  // prints -0 as 0
-  return out.str();
-}
 
 // Appends rather than chaining operator+, which trips GCC 12's false -Wrestrict warning.
 std::string format_triple(double a, double b, double c) {

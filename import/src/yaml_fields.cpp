@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "rrsim/kinematics/chain.hpp"
 
@@ -173,13 +172,6 @@ std::string describe(const Field& field) {
   return shown;
 }
 
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-
 int line_of(const YAML::Node& node, int fallback) {
   const YAML::Mark mark = node.Mark();
   return mark.is_null() ? fallback : mark.line + 1;
@@ -295,12 +287,6 @@ std::string choice(const Field& field, std::initializer_list<std::string_view> c
     field.fail("expected " + expected_what + ", found '" + value + "'");
   }
   return value;
-}
-
-std::string format_vector(const Eigen::VectorXd& v) {
-  std::string out = "[";
-  for (Eigen::Index i = 0; i < v.size(); ++i) out += (i > 0 ? ", " : "") + format_number(v[i]);
-  return out + "]";
 }
 
 Eigen::Matrix3d rotation_from_rpy_degrees(const Field& field) {

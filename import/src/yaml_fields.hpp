@@ -4,6 +4,8 @@
 /// the file, the 1-based line and the dotted field path, and says what was expected
 /// and what was found. Private to the import layer: yaml-cpp stays inside it.
 
+#include "rrsim/geometry/number_text.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -63,9 +65,6 @@ class Field {
 /// What a node holds, for "found ..." in messages: the scalar as written, "a list of 3 items", ...
 std::string describe(const Field& field);
 
-/// A number formatted for messages (6 significant digits).
-std::string format_number(double value);
-
 /// The 1-based line of a node, or `fallback` when the parser gave it no position.
 int line_of(const YAML::Node& node, int fallback);
 
@@ -112,8 +111,6 @@ Eigen::Vector2d vector2(const Field& field);
 Eigen::Vector3d vector3(const Field& field);
 /// One of `choices`, as written.
 std::string choice(const Field& field, std::initializer_list<std::string_view> choices);
-/// A vector formatted for messages: "[0, 0, 1]".
-std::string format_vector(const Eigen::VectorXd& v);
 
 /// Roll-pitch-yaw in degrees (3 numbers) as the rotation R = Rz(y) Ry(p) Rx(r).
 Eigen::Matrix3d rotation_from_rpy_degrees(const Field& field);

@@ -1,9 +1,10 @@
 #include "rrsim/kinematics/chain.hpp"
 
+#include "rrsim/geometry/number_text.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
 
 namespace rrsim {
@@ -11,13 +12,6 @@ namespace {
 
 constexpr int kMinJoints = 3;
 constexpr int kMaxJoints = 64;
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
 
 std::string format_angle(double radians) {
   return format_number(radians) + " rad (" + format_number(radians * 180.0 / M_PI) + " deg)";

@@ -112,7 +112,6 @@ Vec3 distance_gradient(const Obstacle& obstacle, const Vec3& p) {
   return g;
 }
 
-Segment link_segment(const KinematicsWorkspace& ws, int link) { return {ws.points[link], ws.points[link + 1]}; }
 
 double contact_residual(const ContactEquations& c, const KinematicsWorkspace& ws) {
   const Segment link = link_segment(ws, c.link);

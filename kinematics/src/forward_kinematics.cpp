@@ -70,6 +70,8 @@ void forward_kinematics(const Chain& chain, KinematicsWorkspace& ws, const Eigen
   ws.tool.translation() = p;
 }
 
+Segment link_segment(const KinematicsWorkspace& ws, int link) { return {ws.points[link], ws.points[link + 1]}; }
+
 Eigen::Isometry3d tool_pose(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q) {
   KinematicsWorkspace ws(chain);
   forward_kinematics(chain, ws, q);

@@ -1,29 +1,18 @@
 #include "rrsim/kinematics/validity.hpp"
 
 #include "rrsim/geometry/clearance.hpp"
+#include "rrsim/geometry/number_text.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <variant>
 
 namespace rrsim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string format_number(double value, int precision = 6) {
-  std::ostringstream out;
-  out.precision(precision);
-  out << value;
-  return out.str();
-}
-
-Segment link_segment(const KinematicsWorkspace& ws, int link) {
-  return {ws.points[link], ws.points[link + 1]};
-}
 
 void check_limits(const Scene& scene, const Eigen::Ref<const Eigen::VectorXd>& q,
                   const ValidityOptions& options, ValidityReport& report) {

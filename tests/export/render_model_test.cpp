@@ -1,5 +1,7 @@
 #include "rrsim/export/render_model.hpp"
 
+#include "sheet_pixel.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,6 +9,8 @@
 
 namespace rrsim {
 namespace {
+
+using test::pixel;
 
 // A cube of half-size `h` centred at `c`, as triangles.
 TriangleMesh cube(const Vec3& c, double h) {
@@ -30,10 +34,6 @@ Scene model_scene() {
   mesh.mesh = std::make_shared<const TriangleMesh>(cube(Vec3(0.3, 0.0, 0.0), 0.1));
   scene.meshes.push_back(mesh);
   return scene;
-}
-
-Rgb pixel(const SceneSheet& sheet, const Eigen::Vector2d& p) {
-  return sheet.image.at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
 }
 
 const Projection& front_of(const SceneSheet& sheet) {

@@ -3,10 +3,14 @@
 #include "rrsim/import/scene_loader.hpp"
 #include "rrsim/kinematics/forward_kinematics.hpp"
 
+#include "sheet_pixel.hpp"
+
 #include <gtest/gtest.h>
 
 namespace rrsim {
 namespace {
+
+using test::pixel;
 
 // A straight arm up the z axis, a hole wall behind it (seen from +x) off to the side, a ball.
 Scene test_scene() {
@@ -32,10 +36,6 @@ const SheetPanel& panel_of(const SceneSheet& sheet, View view) {
     if (p.view == view) return p;
   }
   throw std::runtime_error("no panel");
-}
-
-Rgb pixel(const SceneSheet& sheet, const Eigen::Vector2d& p) {
-  return sheet.image.at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
 }
 
 TEST(RenderScene, SheetIsWideAndHasEveryView) {

@@ -11,8 +11,6 @@
 namespace rrsim {
 namespace {
 
-constexpr int kSamples = 2000;
-
 void check_random_segments(unsigned seed, double radius) {
   test::Random random(seed);
   for (int i = 0; i < 3000; ++i) {
@@ -23,7 +21,7 @@ void check_random_segments(unsigned seed, double radius) {
     const Ball ball = pose.ball(local);
     const Segment segment = pose.segment(local_segment);
     const SegmentDistance d = signed_distance(segment, ball);
-    test::expect_matches_sampling(segment, ball, d, kSamples);
+    test::expect_matches_sampling(segment, ball, d, test::kSegmentSamples);
     EXPECT_NEAR(d.distance, signed_distance(local_segment, local).distance, 1e-12)
         << "pose changed it";
     if (::testing::Test::HasFailure()) return;

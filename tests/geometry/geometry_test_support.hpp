@@ -91,6 +91,9 @@ double sampled_minimum(const Segment& s, const Shape& shape, int samples) {
   return least;
 }
 
+/// Samples along a segment in the distance tests' reference scans.
+inline constexpr int kSegmentSamples = 2000;
+
 /// Checks a segment's signed distance against dense sampling: no sample below it (up to `slack`),
 /// and the best sample within the sampling resolution L / (2 N) above it; and that the reported
 /// parameter attains the reported distance.

@@ -14,6 +14,9 @@
 
 namespace rrsim::test {
 
+/// The folder of the geometry tests' meshes.
+inline const std::string kMeshFolder = std::string(RRSIM_SOURCE_DIR) + "/tests/geometry/data/meshes/";
+
 inline TriangleMesh read_ascii_stl(const std::string& file, double scale) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file);

@@ -20,12 +20,11 @@
 namespace rrsim {
 namespace {
 
-const std::string kMeshes = std::string(RRSIM_SOURCE_DIR) + "/tests/geometry/data/meshes/";
 constexpr double kMm = 0.001;
 constexpr double pi = std::numbers::pi;
 
 MeshModel model_of(const std::string& name) {
-  return model_mesh(test::read_ascii_stl(kMeshes + name + ".stl", kMm));
+  return model_mesh(test::read_ascii_stl(test::kMeshFolder + name + ".stl", kMm));
 }
 
 void expect_covered(const MeshModel& model) {
@@ -163,7 +162,7 @@ TEST(MeshModel, SphereIsABall) {
 TEST(MeshModel, OptimalBoxesOptionKeepsTheModel) {
   MeshModelOptions options;
   options.optimal_boxes = true;
-  const MeshModel model = model_mesh(test::read_ascii_stl(kMeshes + "sphere.stl", kMm), options);
+  const MeshModel model = model_mesh(test::read_ascii_stl(test::kMeshFolder + "sphere.stl", kMm), options);
   ASSERT_EQ(model.primitives.size(), 1u);
   const auto* ball = std::get_if<Ball>(&model.primitives[0].shape);
   ASSERT_NE(ball, nullptr);
@@ -228,7 +227,7 @@ TEST(MeshModel, DeskOfFigure2) {
 TEST(MeshModel, UnionOfPrimitivesHoldsEveryVertexAsReported) {
   // The reported coverage against an independent check: every vertex within the tolerance.
   const MeshModel model = model_of("plate_slot");
-  const TriangleMesh mesh = test::read_ascii_stl(kMeshes + "plate_slot.stl", kMm);
+  const TriangleMesh mesh = test::read_ascii_stl(test::kMeshFolder + "plate_slot.stl", kMm);
   for (const Vec3& p : mesh.vertices) {
     double best = 1.0;
     for (const auto& primitive : model.primitives) best = std::min(best, signed_distance(p, primitive.shape));

@@ -19,7 +19,6 @@
 namespace rrsim {
 namespace {
 
-const std::string kMeshes = std::string(RRSIM_SOURCE_DIR) + "/tests/geometry/data/meshes/";
 
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
@@ -78,7 +77,7 @@ double brute_point_distance(const TriangleMesh& mesh, const Vec3& p) {
 }
 
 TEST(MeshSurface, SegmentDistanceMatchesBruteForceOutside) {
-  const TriangleMesh mesh = test::read_ascii_stl(kMeshes + "block_hole.stl", 0.001);
+  const TriangleMesh mesh = test::read_ascii_stl(test::kMeshFolder + "block_hole.stl", 0.001);
   const MeshSurface surface(mesh);
   ASSERT_TRUE(surface.closed());
   std::mt19937 random(11);
@@ -100,7 +99,7 @@ TEST(MeshSurface, SegmentDistanceMatchesBruteForceOutside) {
 }
 
 TEST(MeshSurface, SegmentThroughTheHoleKeepsItsClearance) {
-  const TriangleMesh mesh = test::read_ascii_stl(kMeshes + "block_hole.stl", 0.001);
+  const TriangleMesh mesh = test::read_ascii_stl(test::kMeshFolder + "block_hole.stl", 0.001);
   const MeshSurface surface(mesh);
   // The hole's axis: x through (y, z) = (20, 15) mm, radius 8 mm on a 48-gon.
   const Segment axis{Vec3(-0.01, 0.020, 0.015), Vec3(0.05, 0.020, 0.015)};
@@ -109,7 +108,7 @@ TEST(MeshSurface, SegmentThroughTheHoleKeepsItsClearance) {
 }
 
 TEST(MeshSurface, PointsInsideAreAtZeroAndOutsideMatchBruteForce) {
-  const TriangleMesh mesh = test::read_ascii_stl(kMeshes + "sphere.stl", 0.001);
+  const TriangleMesh mesh = test::read_ascii_stl(test::kMeshFolder + "sphere.stl", 0.001);
   const MeshSurface surface(mesh);
   ASSERT_TRUE(surface.closed());
   const Vec3 centre(0.010, 0.020, 0.030);
@@ -130,7 +129,7 @@ TEST(MeshSurface, PointsInsideAreAtZeroAndOutsideMatchBruteForce) {
 }
 
 TEST(MeshSurface, AnOpenMeshContainsNothing) {
-  TriangleMesh mesh = test::read_ascii_stl(kMeshes + "sphere.stl", 0.001);
+  TriangleMesh mesh = test::read_ascii_stl(test::kMeshFolder + "sphere.stl", 0.001);
   mesh.triangles.pop_back();
   const MeshSurface surface(mesh);
   EXPECT_FALSE(surface.closed());

@@ -13,8 +13,6 @@
 namespace rrsim {
 namespace {
 
-constexpr int kSamples = 2000;
-
 void check_random_segments(unsigned seed, std::optional<double> length) {
   test::Random random(seed);
   for (int i = 0; i < 3000; ++i) {
@@ -26,7 +24,7 @@ void check_random_segments(unsigned seed, std::optional<double> length) {
     const Pillar pillar = pose.pillar(local);
     const Segment segment = pose.segment(local_segment);
     const SegmentDistance d = signed_distance(segment, pillar);
-    test::expect_matches_sampling(segment, pillar, d, kSamples);
+    test::expect_matches_sampling(segment, pillar, d, test::kSegmentSamples);
     EXPECT_NEAR(d.distance, signed_distance(local_segment, local).distance, 1e-12)
         << "pose changed it";
     if (::testing::Test::HasFailure()) return;

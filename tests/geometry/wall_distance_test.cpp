@@ -16,8 +16,6 @@
 namespace rrsim {
 namespace {
 
-constexpr int kSamples = 2000;
-
 enum class WallKind { hole, gap, hole_and_gap, many_holes };
 
 /// A random wall of the kind, in its own frame (centre 0, normal x, up z), of random size and
@@ -168,7 +166,7 @@ void check_segments(unsigned seed, WallKind kind, int cases) {
     const Vec3 focus = pose.point(point_near_feature(random, local, spread));
     const Segment segment = random.segment_through(focus, 0.0, 0.3);
     const SegmentDistance d = signed_distance(segment, wall);
-    test::expect_matches_sampling(segment, wall, d, kSamples);
+    test::expect_matches_sampling(segment, wall, d, test::kSegmentSamples);
     if (::testing::Test::HasFailure()) {
       FAIL() << "case " << i << ": segment " << wall_coordinates(wall, segment.a).transpose()
              << " -> " << wall_coordinates(wall, segment.b).transpose() << " in wall coordinates";

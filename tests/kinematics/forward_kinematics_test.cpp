@@ -14,8 +14,11 @@
 // forward_kinematics and the Jacobians make no allocation per call (Eigen's dynamic types use
 // malloc and escape the count, but the kinematics code uses none of them).
 #include "allocation_counter.hpp"
+#include "random_chains.hpp"
 
 using rrsim::test::allocation_count;
+using rrsim::test::random_chain;
+using rrsim::test::random_q;
 
 namespace rrsim {
 namespace {
@@ -26,31 +29,6 @@ Chain paper14() {
   return make_chain(parse_composition("R P P' P P' P P' P P' P P' R P R"),
                     {0.2, 0.15, 0.15, 0.15, 0.15, 0.15, 0.15, 0.15, 0.15, 0.15, 0.15, 0.15, 0.05, 0.05, 0.12}, 0.02,
                     {{-170 * kDeg, 170 * kDeg}});
-}
-
-Eigen::Isometry3d random_pose(std::mt19937& rng) {
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-  return X;
-}
-
-Chain random_chain(std::mt19937& rng, int n) {
-  std::uniform_int_distribution<int> axis(0, 2);
-  std::uniform_real_distribution<double> length(0.0, 0.4);
-  std::vector<JointAxis> axes;
-  for (int i = 0; i < n; ++i) axes.push_back(static_cast<JointAxis>(axis(rng)));
-  std::vector<double> lengths;
-  for (int i = 0; i <= n; ++i) lengths.push_back(i % 7 == 3 ? 0.0 : length(rng));
-  return make_chain(axes, lengths, 0.02, {{-M_PI, M_PI}}, random_pose(rng));
-}
-
-Eigen::VectorXd random_q(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q[i] = angle(rng);
-  return q;
 }
 
 // The spec formula written out with 4x4 homogeneous matrices, independently of the workspace code:

@@ -1,5 +1,7 @@
 #include "rrsim/kinematics/jacobian.hpp"
 
+#include "random_chains.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,29 +11,11 @@
 namespace rrsim {
 namespace {
 
+using test::random_chain;
+using test::random_q;
+
 constexpr double kStep = 1e-6;
 constexpr double kTolerance = 1e-7;
-
-Chain random_chain(std::mt19937& rng, int n) {
-  std::uniform_int_distribution<int> axis(0, 2);
-  std::uniform_real_distribution<double> length(0.0, 0.3);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<JointAxis> axes;
-  for (int i = 0; i < n; ++i) axes.push_back(static_cast<JointAxis>(axis(rng)));
-  std::vector<double> lengths;
-  for (int i = 0; i <= n; ++i) lengths.push_back(i % 5 == 2 ? 0.0 : length(rng));
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.linear() = Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized().toRotationMatrix();
-  base.translation() = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
-  return make_chain(axes, lengths, 0.02, {{-M_PI, M_PI}}, base);
-}
-
-Eigen::VectorXd random_q(std::mt19937& rng, int n) {
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q[i] = angle(rng);
-  return q;
-}
 
 // Position and orientation of a point rigidly attached to link `link` at arc length `s`.
 struct PointFrame {
@@ -66,7 +50,7 @@ TEST(ToolJacobian, EqualsFiniteDifferences) {
   std::mt19937 rng(101);
   std::uniform_int_distribution<int> dof(3, 20);
   for (int trial = 0; trial < 300; ++trial) {
-    const Chain chain = random_chain(rng, dof(rng));
+    const Chain chain = random_chain(rng, dof(rng), 0.3);
     const Eigen::VectorXd q = random_q(rng, chain.dof());
     KinematicsWorkspace ws(chain);
     forward_kinematics(chain, ws, q);
@@ -82,7 +66,7 @@ TEST(LinkPointJacobian, EqualsFiniteDifferencesAndIsZeroForDistalJoints) {
   std::uniform_int_distribution<int> dof(3, 20);
   std::uniform_real_distribution<double> fraction(0.0, 1.0);
   for (int trial = 0; trial < 300; ++trial) {
-    const Chain chain = random_chain(rng, dof(rng));
+    const Chain chain = random_chain(rng, dof(rng), 0.3);
     const int n = chain.dof();
     const Eigen::VectorXd q = random_q(rng, n);
     const int link = std::uniform_int_distribution<int>(0, n)(rng);
@@ -99,7 +83,7 @@ TEST(LinkPointJacobian, EqualsFiniteDifferencesAndIsZeroForDistalJoints) {
 
 TEST(LinkPointJacobian, OfTheTipOfTheLastLinkIsTheToolJacobian) {
   std::mt19937 rng(303);
-  const Chain chain = random_chain(rng, 12);
+  const Chain chain = random_chain(rng, 12, 0.3);
   KinematicsWorkspace ws(chain);
   forward_kinematics(chain, ws, random_q(rng, 12));
   Eigen::MatrixXd tool(6, 12), point(6, 12);
@@ -110,7 +94,7 @@ TEST(LinkPointJacobian, OfTheTipOfTheLastLinkIsTheToolJacobian) {
 
 TEST(LinkPointJacobian, OfLinkZeroIsZero) {
   std::mt19937 rng(404);
-  const Chain chain = random_chain(rng, 7);
+  const Chain chain = random_chain(rng, 7, 0.3);
   KinematicsWorkspace ws(chain);
   forward_kinematics(chain, ws, random_q(rng, 7));
   Eigen::MatrixXd J = Eigen::MatrixXd::Ones(6, 7);
@@ -120,7 +104,7 @@ TEST(LinkPointJacobian, OfLinkZeroIsZero) {
 
 TEST(Jacobian, WritesIntoABlockOfALargerMatrix) {
   std::mt19937 rng(505);
-  const Chain chain = random_chain(rng, 5);
+  const Chain chain = random_chain(rng, 5, 0.3);
   KinematicsWorkspace ws(chain);
   forward_kinematics(chain, ws, random_q(rng, 5));
   Eigen::MatrixXd big = Eigen::MatrixXd::Zero(12, 5);
@@ -133,7 +117,7 @@ TEST(Jacobian, WritesIntoABlockOfALargerMatrix) {
 
 TEST(Jacobian, RefusesWrongSizesAndLinks) {
   std::mt19937 rng(606);
-  const Chain chain = random_chain(rng, 5);
+  const Chain chain = random_chain(rng, 5, 0.3);
   KinematicsWorkspace ws(chain);
   forward_kinematics(chain, ws, random_q(rng, 5));
   Eigen::MatrixXd wrong_cols(6, 4), wrong_rows(3, 5), right(6, 5);

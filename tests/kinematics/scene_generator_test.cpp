@@ -50,7 +50,6 @@ class SceneGenerator : public ::testing::Test {
   static inline fs::path* folder_ = nullptr;
 };
 
-Segment link_segment(const KinematicsWorkspace& ws, int link) { return {ws.points[link], ws.points[link + 1]}; }
 
 void expect_near(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const std::string& what) {
   ASSERT_EQ(a.rows(), b.rows()) << what;

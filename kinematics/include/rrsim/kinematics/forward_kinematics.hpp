@@ -3,6 +3,7 @@
 /// Forward kinematics into a preallocated workspace (no allocation per call):
 /// F0 = Base, T = F0 Tz(l0) prod_i( Rot(axis_i, q_i) Tz(l_i) ).
 
+#include "rrsim/geometry/obstacles.hpp"
 #include "rrsim/kinematics/chain.hpp"
 
 #include <vector>
@@ -27,6 +28,9 @@ struct KinematicsWorkspace {
 /// Computes every frame of `chain` at joint angles `q` (radians, size n) into `ws`.
 /// Throws std::invalid_argument when q or ws does not fit the chain.
 void forward_kinematics(const Chain& chain, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q);
+
+/// Link Li of the frames in `ws` (i = 0..n), from points[i] to points[i + 1].
+Segment link_segment(const KinematicsWorkspace& ws, int link);
 
 /// Convenience: the tool frame X_WT at `q` (allocates a workspace).
 Eigen::Isometry3d tool_pose(const Chain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);
