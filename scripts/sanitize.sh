@@ -26,4 +26,11 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_supp
 # the checker tests and the failing plan of six, tests/cli/CMakeLists.txt) run in the Release suite
 # only: under ASan they would take most of the CI budget. The command-line tests drop
 # stack-use-after-return detection (tests/cli/CMakeLists.txt); the unit tests keep every check.
-ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow
+# Two feed-check tests are left out here as well: they search 1- and 2-degree lattices of ten
+# joints from several goals (110 s of the run's CPU under ASan), the same search code that
+# FeedCheck's other four tests drive there. And the checker tests' Python checker is not run again
+# on the sanitizer build's paths (RRSIM_TESTS_SKIP_CHECKER, tests/cli/path_passes_rrcheck.py):
+# rrsim plan still runs under the sanitizers, and the Release suite checks the same paths.
+export RRSIM_TESTS_SKIP_CHECKER=1
+ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow \
+  -E '^FeedCheck\.(LooksAgainOnAFinerLatticeBeforeItBlocks|BlockedMeansFromEveryGoalThePlannerTries)$'

@@ -160,9 +160,12 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
   return std::nullopt;
 }
 
-// OFF: a keyword line ("OFF", "COFF", ...), then "vertices faces edges", the vertex lines and the
-// face lines "n i1 .. in". assimp reserves what the counts say, so they are checked first, and
-// a face of more corners than the file has vertices is refused (assimp reads on for ever).
+// OFF: a keyword ("OFF", with the optional prefixes ST, C, N, 4 and n: "COFF", "nOFF", ...), then
+// "vertices faces edges", the vertex lines and the face lines "n i1 .. in". assimp reads the
+// counts as the words that follow the keyword, wherever the lines break (a dimension first after
+// the prefix n), or from the first word when there is no keyword. It reserves what they say, so
+// they are checked first, and a face of more corners than the file has vertices is refused
+// (assimp reads on for ever).
 std::optional<std::string> check_off(const std::filesystem::path& file, std::uintmax_t size, std::size_t max_triangles) {
   std::istringstream text(read_prefix(file, static_cast<std::size_t>(size)));
   std::string line;
@@ -180,12 +183,27 @@ std::optional<std::string> check_off(const std::filesystem::path& file, std::uin
     if (digits.size() > 19) return UINTMAX_MAX;
     return std::stoull(digits);
   };
-  std::vector<std::string> counts;
-  while (counts.size() < 2 && next_line(line)) {
+  std::vector<std::string> counts;  // the keyword's remainder and the words after it
+  bool keyword_read = false;
+  std::size_t skip = 0;  // the dimension after the prefix n
+  while (counts.size() < skip + 2 && next_line(line)) {
     std::istringstream words(line);
-    for (std::string w; counts.size() < 2 && words >> w;)
-      if (w.find("OFF") == std::string::npos) counts.push_back(w);
+    for (std::string w; counts.size() < skip + 2 && words >> w;) {
+      if (!keyword_read) {
+        keyword_read = true;
+        std::size_t at = w.compare(0, 2, "ST") == 0 ? 2 : 0;
+        for (const char prefix : {'C', 'N', '4'}) at += at < w.size() && w[at] == prefix ? 1 : 0;
+        const bool dimension = at < w.size() && w[at] == 'n';
+        if (w.compare(at + (dimension ? 1 : 0), 3, "OFF") == 0) {
+          skip = dimension ? 1 : 0;
+          w.erase(0, at + (dimension ? 1 : 0) + 3);
+          if (w.empty()) continue;
+        }
+      }
+      counts.push_back(w);
+    }
   }
+  counts.erase(counts.begin(), counts.begin() + static_cast<std::ptrdiff_t>(std::min(skip, counts.size())));
   if (counts.size() < 2) return std::nullopt;
   const auto vertices = leading(counts[0]), faces = leading(counts[1]);
   if (!vertices || !faces) return std::nullopt;  // assimp says what is wrong

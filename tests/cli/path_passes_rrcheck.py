@@ -46,6 +46,10 @@ def main():
     if len(rows) != len(doc["waypoints"]) + 1 or not rows[0].startswith("t,q1,"):
         print("csv malformed: %d rows for %d waypoints" % (len(rows), len(doc["waypoints"])))
         return 1
+    if os.environ.get("RRSIM_TESTS_SKIP_CHECKER"):
+        # scripts/sanitize.sh: the plan ran under the sanitizers; the Release suite checks its path.
+        print("rrcheck left out (RRSIM_TESTS_SKIP_CHECKER): %d waypoints written" % len(doc["waypoints"]))
+        return 0
     check = subprocess.run([args.python, args.rrcheck, args.scene, "--path", out], capture_output=True, text=True)
     print(check.stdout.strip())
     if check.returncode == 0 and "OK" not in check.stdout.splitlines()[-1]:

@@ -389,6 +389,13 @@ TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
   EXPECT_NE(refusal(write("liar.ply", ply)).find("vertices"), std::string::npos);
   const std::string off = "OFF\n8 90000000 0\n0 0 0\n";
   EXPECT_NE(refusal(write("liar.off", off)).find("90000000"), std::string::npos);
+  // assimp takes the counts from the words after the keyword, whatever they hold after their digits.
+  const std::string word = "OFF\n4 44444444444OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n";
+  EXPECT_NE(refusal(write("word.off", word)).find("44444444444 faces"), std::string::npos);
+  const std::string joined = "COFF8 90000000 0\n0 0 0\n";
+  EXPECT_NE(refusal(write("joined.off", joined)).find("90000000"), std::string::npos);
+  const std::string dimension = "nOFF 3 8 90000000 0\n0 0 0\n";
+  EXPECT_NE(refusal(write("dimension.off", dimension)).find("90000000"), std::string::npos);
 }
 
 }  // namespace
