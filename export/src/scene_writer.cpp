@@ -1,13 +1,13 @@
 #include "rrsim/export/scene_writer.hpp"
 
 #include "rrsim/export/atomic_file.hpp"
+#include "rrsim/geometry/number_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <variant>
@@ -25,12 +25,11 @@ std::string yaml_1_1_float(std::string text) {
   return text;
 }
 
-/// Shortest round-trip text of `value`, or fixed-point text with `decimals` digits after the point.
-std::string chars(double value, std::optional<int> decimals = std::nullopt) {
+/// Fixed-point text of `value` with `decimals` digits after the point.
+std::string fixed_number(double value, int decimals) {
   std::array<char, 64> buffer{};
-  const auto result = decimals ? std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                                               std::chars_format::fixed, *decimals)
-                               : std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  const auto result =
+      std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, decimals);
   return std::string(buffer.data(), result.ptr);
 }
 
@@ -51,7 +50,7 @@ void check_finite(double value, std::string_view field) {
 std::string exact_number(double value, std::string_view field) {
   check_finite(value, field);
   if (value == 0.0) return "0";
-  return yaml_1_1_float(chars(value));
+  return yaml_1_1_float(shortest_number(value));
 }
 
 /// Degrees of `radians`, with the fewest decimals whose reading times kRadiansPerDegree gives
@@ -62,10 +61,10 @@ std::string degrees(double radians, std::string_view field) {
   if (radians == 0.0) return "0";
   const double value = radians / kRadiansPerDegree;
   for (int decimals = 0; decimals <= 16; ++decimals) {
-    const std::string text = chars(value, decimals);
+    const std::string text = fixed_number(value, decimals);
     if (parse(text) * kRadiansPerDegree == radians) return text;
   }
-  return yaml_1_1_float(chars(value));
+  return yaml_1_1_float(shortest_number(value));
 }
 
 template <typename Vector>
