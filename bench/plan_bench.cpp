@@ -192,6 +192,12 @@ RrsimRow run_rrsim(const rrsim::Scene& scene, const rrsim::PathOptions& options,
   const std::string problem = recheck(scene, row.result.waypoints);
   row.proven = problem.empty();
   if (!row.proven) row.note = "reported found, but " + problem;
+  if (row.proven && row.result.planned_waypoints > 0) {
+    char blended[160];
+    std::snprintf(blended, sizeof blended, "blended: %d planned waypoints, stops at %d of %d corners, %.2f ms of it",
+                  row.result.planned_waypoints, row.result.stops, row.result.corners, row.result.blend_us / 1000.0);
+    row.note = blended;
+  }
   return row;
 }
 
@@ -428,7 +434,9 @@ int main(int argc, char** argv) {
     std::vector<SceneNumbers> scenes;
     std::printf("\n== 1. rrsim plan_path (time: wall clock of the whole call, IK included, median; proven = every "
                 "segment\n      passes check_motion at 1 mm; length: joint space rad, tool tip m; clearance mm; duration s of\n"
-                "      the time stamps; shortened: the pull-back with --shorten) ==\n");
+                "      the time stamps; pull-back: the default, its time stamps a blended trajectory written as samples;\n"
+                "      stopping: the same planned waypoints themselves, stopping at each (--stop-at-waypoints);\n"
+                "      shortened: the pull-back with --shorten) ==\n");
     std::printf("%-8s %-10s %-7s %10s %4s %5s %9s %9s %9s %7s  %s\n", "scene", "method", "proven", "median ms", "runs",
                 "wpts", "joint rad", "tool m", "clear mm", "dur s", "notes");
     std::vector<rrsim::Scene> loaded;
@@ -440,6 +448,10 @@ int main(int argc, char** argv) {
       rrsim::PathOptions options;
       numbers.pull_back = run_rrsim(scene, options, opt.repeats);
       print_rrsim_row(name, "pull-back", numbers.pull_back);
+      // The planned waypoints themselves, stopping at each (--stop-at-waypoints).
+      options.blend = false;
+      print_rrsim_row(name, "stopping", run_rrsim(scene, options, opt.repeats));
+      options.blend = true;
       // The same shortened (PathOptions::shorten): fewer stops for the proofs it costs.
       options.shorten = true;
       print_rrsim_row(name, "shortened", run_rrsim(scene, options, opt.repeats));

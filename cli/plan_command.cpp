@@ -37,6 +37,7 @@ struct PlanOptions {
   double pull_step_deg = PathOptions{}.pull_joint_step * 180.0 / M_PI;
   bool feed_check = false;       ///< where no path is found: the feed check of the first wall (feed_check.hpp)
   bool shorten = false;          ///< PathOptions::shorten
+  bool stop_at_waypoints = false;  ///< !PathOptions::blend
 };
 
 /// The tool rotation `--hold-orientation` names: the goal's, the start's, or roll,pitch,yaw in degrees.
@@ -108,6 +109,7 @@ int run_plan(const PlanOptions& options) {
   if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
   plan.hold_wrist_turn_per_metre = options.hold_wrist_rate;
   plan.shorten = options.shorten;
+  plan.blend = !options.stop_at_waypoints;
   if (!options.pull_joint.empty()) {
     if (options.method != PathMethod::pull_back) {
       throw InputError("command line", 0, "--pull-joint", "a pulling joint needs --method pull-back");
@@ -187,6 +189,11 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                  "after planning, replace runs of waypoints by straight segments proven to keep the path's own "
                  "least clearance: fewer stops, a shorter path and duration (paper14: 78 -> 16 waypoints, 33 -> 14 "
                  "s), for some tens of milliseconds of proofs");
+  plan->add_flag("--stop-at-waypoints", options->stop_at_waypoints,
+                 "write the planned waypoints themselves, timed to stop at each (a trapezoidal profile per "
+                 "segment), instead of the default trajectory that passes the corners at speed (constant-"
+                 "acceleration blends, written as samples every chord between which is proven; paper14: 33 -> "
+                 "10 s)");
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

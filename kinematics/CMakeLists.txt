@@ -20,6 +20,7 @@ rrsim_add_layer(kinematics
     src/path_validity.cpp
     src/motion_certificate.cpp
     src/path_timing.cpp
+    src/path_blending.cpp
     src/tool_orientation_hold.cpp
     src/path_events.cpp
     src/path_goals.cpp

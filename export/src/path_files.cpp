@@ -26,12 +26,17 @@ std::string path_json(const Scene& scene, const PathResult& path) {
       {"min_clearance", std::isfinite(path.min_clearance) ? nlohmann::json(path.min_clearance) : nlohmann::json(nullptr)},
       {"stats",
        {{"plan_us", path.plan_us},
+        {"blend_us", path.blend_us},
         {"joint_length", path.joint_length},
         {"tool_length", path.tool_length},
         {"duration", path.t.empty() ? 0.0 : path.t.back()},
         {"motion_samples", path.motion_samples},
         {"goal_extra_clearance", path.goal_extra_clearance},
-        {"shortened_from", path.shortened_from}}}};
+        {"shortened_from", path.shortened_from},
+        {"planned_waypoints", path.planned_waypoints},
+        {"corners", path.corners},
+        {"stops", path.stops},
+        {"slowed_corners", path.slowed_corners}}}};
   if (path.orientation_held >= 0) {
     doc["stats"]["orientation_held"] = path.orientation_held;
     doc["stats"]["orientation_inner"] = path.orientation_inner;
@@ -79,7 +84,9 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   }
   out << "path of " << path.waypoints.size() << " waypoints (" << path.method;
   if (path.shortened_from > 0) out << ", shortened from " << path.shortened_from;
-  out << ", " << path.plan_us / 1000.0 << " ms)\n";
+  out << ", " << path.plan_us / 1000.0 << " ms";
+  if (path.planned_waypoints > 0) out << ", of which the blended trajectory " << path.blend_us / 1000.0 << " ms";
+  out << ")\n";
   out << "  joint-space length " << path.joint_length << " rad, tool path " << path.tool_length << " m\n";
   out << "  min clearance " << path.min_clearance << " m measured at " << path.motion_samples
       << " configurations; the motion between them is proven to keep the margin of " << scene.solver.margin << " m\n";
@@ -102,8 +109,15 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
     out << "  J" << path.pull_joint << " pulled " << path.pull_joint_retraction << " m of the retraction in "
         << path.pull_joint_steps << " steps, the slide the rest (it stopped: " << path.pull_joint_stop << ")\n";
   }
-  out << "  duration " << (path.t.empty() ? 0.0 : path.t.back())
-      << " s (trapezoidal per segment, stopping at each waypoint)\n";
+  out << "  duration " << (path.t.empty() ? 0.0 : path.t.back()) << " s";
+  if (path.planned_waypoints > 0) {
+    out << " (blended: the " << path.planned_waypoints << " planned waypoints sampled as a trajectory that stops at "
+        << path.stops << " of its " << path.corners << " corners";
+    if (path.slowed_corners > 0) out << " and slows for " << path.slowed_corners;
+    out << ", every chord between the samples proven)\n";
+  } else {
+    out << " (trapezoidal per segment, stopping at each waypoint)\n";
+  }
   for (const PathEvent& e : path.events) out << "  @" << e.index << ": " << e.text << "\n";
   return out.str();
 }

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -71,6 +72,21 @@ Wall make_wall(const Vec3& center, const Vec3& normal, const std::optional<Vec3>
 Vec3 wall_coordinates(const Wall& wall, const Vec3& p_W) {
   const Vec3 r = p_W - wall.center;
   return {wall.u.dot(r), wall.v.dot(r), wall.normal.dot(r)};
+}
+
+std::size_t nearest_opening(const Wall& wall, const Vec3& p_W) {
+  const Vec3 c = wall_coordinates(wall, p_W);
+  std::size_t best = wall.openings.size();
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < wall.openings.size(); ++k) {
+    const Opening& o = wall.openings[k];
+    const double distance = o.type == OpeningType::gap ? std::abs(c.x() - o.at.x()) : (c.head<2>() - o.at).norm();
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = k;
+    }
+  }
+  return best;
 }
 
 bool inside_extent(const Wall& wall, const Vec3& p_W) {

@@ -45,22 +45,6 @@ struct WallPass {
   double lead = 0.0;
 };
 
-/// The opening of `wall` nearest the in-plane point `x` (a gap by its u coordinate only).
-std::size_t nearest_opening(const Wall& wall, const Vec3& x) {
-  const Vec3 c = wall_coordinates(wall, x);
-  std::size_t best = 0;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < wall.openings.size(); ++k) {
-    const Opening& o = wall.openings[k];
-    const double d = o.type == OpeningType::gap ? std::abs(c.x() - o.at.x()) : (c.head<2>() - o.at).norm();
-    if (d < best_d) {
-      best_d = d;
-      best = k;
-    }
-  }
-  return best;
-}
-
 std::string format(double x) {
   std::ostringstream out;
   out.precision(3);

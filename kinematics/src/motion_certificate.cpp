@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,45 +20,31 @@ struct Pair {
   int second = -1;           ///< -1: an obstacle pair
   std::size_t obstacle = 0;
   double due = 0.0;          ///< t at which it must be measured next
-  double rate = 0.0;         ///< bound on how fast its distance can shrink, metres per unit t
+  double rate = 0.0;         ///< bound on how fast its distance can shrink, metres per unit t of the segment
+  double budget = 0.0;       ///< its clearance above its bound when last measured, metres
 };
 
 }  // namespace
 
-MotionCheck certify_motion(const Scene& scene, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& qa,
-                           const Eigen::Ref<const Eigen::VectorXd>& qb, const MotionOptions& options) {
-  if (options.meshes && !scene.meshes.empty()) return check_motion(scene, ws, qa, qb, options);
-  const Chain& chain = scene.robot;
-  const int n = chain.dof();
-  const int links = n + 1;
-  const ValidityOptions end_validity{.require_goal = false, .require_passages = false, .meshes = false};
-  MotionCheck result;
-  result.min_clearance = kInf;
-  result.mesh_clearance = kInf;
-  // Both ends in full (limits, every pair); the motion between is proven pair by pair.
-  for (const double t : {0.0, 1.0}) {
-    const ValidityReport end = check_configuration(scene, ws, t == 0.0 ? qa : qb, end_validity);
-    ++result.samples;
-    result.min_clearance = std::min(result.min_clearance, end.min_clearance);
-    if (!end.valid) {
-      result.valid = false;
-      result.invalid_t = t;
-      result.problem = end.problems.empty() ? "not valid" : end.problems.front();
-      return result;
-    }
-  }
-  // rate_L for every link: the bound on its motion per unit t.
-  std::vector<double> rate(static_cast<std::size_t>(links), 0.0);
+namespace {
+
+/// The pairs of the proof (links from L1 on against every obstacle; every two non-adjacent links).
+std::vector<Pair> proof_pairs(const Scene& scene) {
+  const int links = scene.robot.dof() + 1;
+  std::vector<Pair> pairs;
   for (int link = 1; link < links; ++link) {
-    double lever = chain.radius, sum = 0.0;
-    for (int j = link; j >= 1; --j) {
-      lever += chain.lengths[static_cast<std::size_t>(j)];
-      sum += std::abs(qb[j - 1] - qa[j - 1]) * lever;
-    }
-    rate[static_cast<std::size_t>(link)] = sum;
+    for (std::size_t o = 0; o < scene.obstacles.size(); ++o) pairs.push_back({link, -1, o});
   }
-  // Two links i < j move relative to each other only by the joints between them, i + 1 .. j.
-  auto relative_rate = [&](int i, int j) {
+  for (int i = 0; i < links; ++i) {
+    for (int j = i + 2; j < links; ++j) pairs.push_back({i, j, 0});
+  }
+  return pairs;
+}
+
+/// Each pair's rate over the segment qa -> qb: for a link against an obstacle, rate_L; for two
+/// links i < j, the rate of j relative to i, by the joints i + 1 .. j alone.
+void set_rates(const Chain& chain, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, std::vector<Pair>& pairs) {
+  auto rate = [&](int i, int j) {  // link j's motion relative to link i (i = 0: the base)
     double lever = chain.radius, sum = 0.0;
     for (int k = j; k > i; --k) {
       lever += chain.lengths[static_cast<std::size_t>(k)];
@@ -65,63 +52,133 @@ MotionCheck certify_motion(const Scene& scene, KinematicsWorkspace& ws, const Ei
     }
     return sum;
   };
-  std::vector<Pair> pairs;
-  for (int link = 1; link < links; ++link) {
-    for (std::size_t o = 0; o < scene.obstacles.size(); ++o) pairs.push_back({link, -1, o, 0.0, rate[static_cast<std::size_t>(link)]});
+  for (Pair& p : pairs) p.rate = p.second < 0 ? rate(0, p.first) : rate(p.first, p.second);
+}
+
+bool within_limits(const Chain& chain, const Eigen::VectorXd& q, double slack) {
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const JointLimit& limit = chain.limits[static_cast<std::size_t>(i)];
+    if (q[i] < limit.lower - slack || q[i] > limit.upper + slack) return false;
   }
-  for (int i = 0; i < links; ++i) {
-    for (int j = i + 2; j < links; ++j) {
-      pairs.push_back({i, j, 0, 0.0, relative_rate(i, j)});
+  return true;
+}
+
+}  // namespace
+
+PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const std::vector<Eigen::VectorXd>& path,
+                             const MotionOptions& options) {
+  PathCertificate certificate;
+  MotionCheck& result = certificate.check;
+  if (path.size() < 2) throw std::invalid_argument("certify_path: a path needs two waypoints");
+  if (options.meshes && !scene.meshes.empty()) {
+    // Against meshes the sampled check, segment by segment.
+    result.min_clearance = result.mesh_clearance = kInf;
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const MotionCheck check = check_motion(scene, ws, path[k], path[k + 1], options);
+      result.samples += check.samples;
+      result.min_clearance = std::min(result.min_clearance, check.min_clearance);
+      result.mesh_clearance = std::min(result.mesh_clearance, check.mesh_clearance);
+      if (!check.valid) {
+        result.valid = false;
+        result.invalid_t = check.invalid_t;
+        result.problem = check.problem;
+        certificate.segment = k;
+        return certificate;
+      }
+    }
+    return certificate;
+  }
+  const Chain& chain = scene.robot;
+  const ValidityOptions end_validity{.require_goal = false, .require_passages = false, .meshes = false};
+  result.min_clearance = kInf;
+  result.mesh_clearance = kInf;
+  auto refuse = [&](std::size_t segment, double t, const std::string& problem) {
+    result.valid = false;
+    result.invalid_t = t;
+    result.problem = problem;
+    certificate.segment = segment;
+    return certificate;
+  };
+  // Both ends in full (limits, every pair); the waypoints between within the limits (the box of
+  // limits is convex); the motion between is proven pair by pair.
+  for (const std::size_t k : {std::size_t{0}, path.size() - 1}) {
+    const ValidityReport end = check_configuration(scene, ws, path[k], end_validity);
+    ++result.samples;
+    result.min_clearance = std::min(result.min_clearance, end.min_clearance);
+    if (!end.valid) {
+      return refuse(k == 0 ? 0 : k - 1, k == 0 ? 0.0 : 1.0, end.problems.empty() ? "not valid" : end.problems.front());
     }
   }
+  for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+    if (within_limits(chain, path[k], end_validity.limit_slack)) continue;
+    const ValidityReport report = check_configuration(scene, ws, path[k], end_validity);
+    return refuse(k - 1, 1.0, report.problems.empty() ? "not valid" : report.problems.front());
+  }
+  std::vector<Pair> pairs = proof_pairs(scene);
   const double margin = scene.solver.margin;
   const double diameter = 2.0 * chain.radius;
   auto segment = [&](int link) { return Segment{ws.points[static_cast<std::size_t>(link)], ws.points[static_cast<std::size_t>(link) + 1]}; };
-  Eigen::VectorXd q(qa.size());
-  double t = 0.0;
-  double next_due = 0.0;  // the least due of every pair, found while they are measured
-  bool first = true;
-  while (true) {
-    if (!first) {
-      t = next_due;
-      if (t >= 1.0) return result;  // every pair is proven up to the end, which was checked in full
-    }
-    next_due = kInf;
-    q = qa + t * (qb - qa);
-    forward_kinematics(chain, ws, q);
-    if (!first) ++result.samples;
+  Eigen::VectorXd q(path.front().size());
+  bool first = true;  // the very first configuration: every pair is measured there
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Eigen::VectorXd& qa = path[k];
+    const Eigen::VectorXd& qb = path[k + 1];
+    set_rates(chain, qa, qb, pairs);
+    // A pair's budget left from its last measurement is due at budget / rate on this segment.
+    double next_due = kInf;
     for (Pair& p : pairs) {
-      if (p.due > t) {
-        next_due = std::min(next_due, p.due);
-        continue;
-      }
-      double clearance = 0.0, bound = 0.0;
-      if (p.second < 0) {
-        clearance = signed_distance(segment(p.first), scene.obstacles[p.obstacle].shape).distance - chain.radius;
-        bound = margin;
-        result.min_clearance = std::min(result.min_clearance, clearance);
-      } else {
-        clearance = segment_segment_distance(segment(p.first), segment(p.second)).distance - diameter;
-      }
-      // A pair within a tenth of max_move of its bound is not proven: the steps would vanish.
-      const double budget = clearance - bound;
-      if (budget < 0.1 * options.max_move && !(p.rate == 0.0 && budget >= 0.0)) {
-        // The exact report of that configuration names the problem as the validity test does.
-        const ValidityReport report = check_configuration(scene, ws, q, end_validity);
-        result.valid = false;
-        result.invalid_t = t;
-        const std::string who = p.second < 0 ? "L" + std::to_string(p.first) + " vs " + scene.obstacles[p.obstacle].name
-                                             : "L" + std::to_string(p.first) + " and L" + std::to_string(p.second);
-        result.problem = !report.problems.empty() ? report.problems.front()
-                                                  : who + " come within " + std::to_string(budget) +
-                                                        " m of their bound inside the motion: too close to prove it";
-        return result;
-      }
-      p.due = p.rate > 0.0 ? t + budget / p.rate : kInf;
+      p.due = first ? 0.0 : (p.rate > 0.0 ? p.budget / p.rate : kInf);
       next_due = std::min(next_due, p.due);
     }
-    first = false;
+    double t = 0.0;
+    while (next_due < 1.0) {
+      t = next_due;
+      next_due = kInf;
+      q = qa + t * (qb - qa);
+      forward_kinematics(chain, ws, q);
+      if (!first) ++result.samples;
+      for (Pair& p : pairs) {
+        if (p.due > t) {
+          next_due = std::min(next_due, p.due);
+          continue;
+        }
+        double clearance = 0.0, bound = 0.0;
+        if (p.second < 0) {
+          clearance = signed_distance(segment(p.first), scene.obstacles[p.obstacle].shape).distance - chain.radius;
+          bound = margin;
+          result.min_clearance = std::min(result.min_clearance, clearance);
+        } else {
+          clearance = segment_segment_distance(segment(p.first), segment(p.second)).distance - diameter;
+        }
+        // A pair within a tenth of max_move of its bound is not proven: the steps would vanish.
+        const double budget = clearance - bound;
+        if (budget < 0.1 * options.max_move && !(p.rate == 0.0 && budget >= 0.0)) {
+          // The exact report of that configuration names the problem as the validity test does.
+          const ValidityReport report = check_configuration(scene, ws, q, end_validity);
+          const std::string who = p.second < 0 ? "L" + std::to_string(p.first) + " vs " + scene.obstacles[p.obstacle].name
+                                               : "L" + std::to_string(p.first) + " and L" + std::to_string(p.second);
+          return refuse(k, t, !report.problems.empty() ? report.problems.front()
+                                                       : who + " come within " + std::to_string(budget) +
+                                                             " m of their bound inside the motion: too close to prove it");
+        }
+        p.budget = budget;
+        p.due = p.rate > 0.0 ? t + budget / p.rate : kInf;
+        next_due = std::min(next_due, p.due);
+      }
+      first = false;
+    }
+    // What each pair has left at the segment's end: its budget less the motion since it was
+    // measured (at t = due - budget / rate).
+    for (Pair& p : pairs) {
+      if (p.rate > 0.0) p.budget = p.rate * (p.due - 1.0);
+    }
   }
+  return certificate;
+}
+
+MotionCheck certify_motion(const Scene& scene, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& qa,
+                           const Eigen::Ref<const Eigen::VectorXd>& qb, const MotionOptions& options) {
+  return certify_path(scene, ws, {qa, qb}, options).check;
 }
 
 }  // namespace rrsim

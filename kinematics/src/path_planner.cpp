@@ -71,21 +71,6 @@ double smoothstep(double x) {
   return x * x * (3.0 - 2.0 * x);
 }
 
-/// The opening of `wall` nearest to the point p (in the wall's plane), or null when it has none.
-const Opening* nearest_opening(const Wall& wall, const Vec3& p) {
-  const Vec3 c = wall_coordinates(wall, p);
-  const Opening* best = nullptr;
-  double best_distance = std::numeric_limits<double>::infinity();
-  for (const Opening& o : wall.openings) {
-    const double distance = o.type == OpeningType::gap ? std::abs(c.x() - o.at.x()) : (c.head<2>() - o.at).norm();
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = &o;
-    }
-  }
-  return best;
-}
-
 /// The planner's state for one scene.
 class Planner {
  public:
@@ -167,7 +152,8 @@ class Planner {
         const Vec3 x = reference.points[k] + f * (reference.points[k + 1] - reference.points[k]);
         if (!inside_extent(*wall, x)) continue;
         WallCrossing crossing{o, reference.arc[k] + f * (reference.arc[k + 1] - reference.arc[k])};
-        const Opening* opening = nearest_opening(*wall, x);
+        const std::size_t nearest = nearest_opening(*wall, x);
+        const Opening* opening = nearest < wall->openings.size() ? &wall->openings[nearest] : nullptr;
         if (opening && is_thick(*wall, *opening, chain.radius)) crossing.half_thickness = wall->thickness / 2;
         if (opening && opening->type == OpeningType::gap) crossing.slide = wall->v;
         const Eigen::Matrix3d along = wall->normal * wall->normal.transpose();
@@ -504,6 +490,10 @@ class Planner {
   std::string last_problem() const { return last_problem_; }
   /// The valid motion proofs of the search, each in the direction of the final path.
   const detail::SegmentProofs& proofs() const { return proofs_; }
+  /// certify_path() of `path` as the final check (measure()) runs it.
+  PathCertificate certify_final(const std::vector<Eigen::VectorXd>& path) {
+    return certify_path(scene_, ws_, path, options_.motion);
+  }
 
   bool valid(const Eigen::VectorXd& q) {
     return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false}).valid;
@@ -825,9 +815,11 @@ class Planner {
 
 /// Measures the final path with the motion check of every segment; returns the first problem
 /// (empty when every segment and the goal configuration are valid: the path's claim holds).
-/// A segment whose very check the search already made (segment_proofs.hpp) takes that proof.
+/// A segment whose very check the search already made (segment_proofs.hpp) takes that proof;
+/// `whole`, when given, is the proof of the whole path made already (a blended trajectory's, whose
+/// chords are proven run by run: path_blending.hpp).
 std::string measure(const Scene& scene, PathResult& result, const MotionOptions& motion,
-                    const detail::SegmentProofs& proofs) {
+                    const detail::SegmentProofs& proofs, const MotionCheck* whole = nullptr) {
   KinematicsWorkspace ws(scene.robot);
   std::string problem;
   const ValidityReport goal = check_configuration(scene, ws, result.waypoints.back());
@@ -836,26 +828,56 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
   result.mesh_clearance = std::numeric_limits<double>::infinity();
   result.joint_length = result.tool_length = 0.0;
   result.motion_samples = 0;
-  constexpr int kToolSamples = 8;
-  for (std::size_t k = 0; k + 1 < result.waypoints.size(); ++k) {
-    const Eigen::VectorXd& a = result.waypoints[k];
-    const Eigen::VectorXd& b = result.waypoints[k + 1];
-    const MotionCheck* proven = proofs.find(scene, a, b, motion);
-    const MotionCheck check = proven ? *proven : certify_motion(scene, ws, a, b, motion);
-    if (!check.valid && problem.empty()) problem = "segment " + std::to_string(k) + " fails: " + check.problem;
+  auto count = [&](const MotionCheck& check) {
     result.min_clearance = std::min(result.min_clearance, check.min_clearance);
     result.mesh_clearance = std::min(result.mesh_clearance, check.mesh_clearance);
     result.motion_samples += check.samples;
+  };
+  if (whole) {
+    if (!whole->valid && problem.empty()) problem = "the path fails its proof: " + whole->problem;
+    count(*whole);
+  }
+  // The tool's path: eight samples over a segment, one over a blended trajectory's chord.
+  const int tool_samples = whole ? 1 : 8;
+  for (std::size_t k = 0; k + 1 < result.waypoints.size(); ++k) {
+    const Eigen::VectorXd& a = result.waypoints[k];
+    const Eigen::VectorXd& b = result.waypoints[k + 1];
+    if (!whole) {
+      const MotionCheck* proven = proofs.find(scene, a, b, motion);
+      const MotionCheck check = proven ? *proven : certify_motion(scene, ws, a, b, motion);
+      if (!check.valid && problem.empty()) problem = "segment " + std::to_string(k) + " fails: " + check.problem;
+      count(check);
+    }
     result.joint_length += (b - a).norm();
     Vec3 previous = tool_pose(scene.robot, a).translation();
-    for (int s = 1; s <= kToolSamples; ++s) {
-      const Eigen::VectorXd q = a + (static_cast<double>(s) / kToolSamples) * (b - a);
+    for (int s = 1; s <= tool_samples; ++s) {
+      const Eigen::VectorXd q = a + (static_cast<double>(s) / tool_samples) * (b - a);
       forward_kinematics(scene.robot, ws, q);
       result.tool_length += (ws.tool.translation() - previous).norm();
       previous = ws.tool.translation();
     }
   }
   return problem;
+}
+
+/// The path's time stamps passing its corners at speed (path_blending.hpp): its waypoints become
+/// the blended trajectory's samples, measured again. Unchanged where some chord is not proven.
+void blend(const Scene& scene, const PathOptions& options, Planner& planner, PathResult& result) {
+  const auto started = Clock::now();
+  const BlendedTrajectory blended = blend_corners(
+      result.waypoints, options.timing,
+      [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run); }, options.blending);
+  if (!blended.proven) return;
+  PathResult sampled = result;
+  sampled.waypoints = blended.waypoints;
+  sampled.t = blended.t;
+  if (!measure(scene, sampled, options.motion, planner.proofs(), &blended.proof).empty()) return;
+  sampled.planned_waypoints = static_cast<int>(result.waypoints.size());
+  sampled.corners = blended.corners;
+  sampled.stops = blended.stops;
+  sampled.slowed_corners = blended.slowed;
+  sampled.blend_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  result = std::move(sampled);
 }
 
 }  // namespace
@@ -963,6 +985,9 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     }
     result.status = PathStatus::found;
     result.t = time_parameterise(result.waypoints, options.timing);
+    result.corners = static_cast<int>(result.waypoints.size()) - 2;
+    result.stops = result.corners;
+    if (problem.empty() && options.blend) blend(scene, options, planner, result);
     result.events = path_events(scene, result.waypoints);
     if (!problem.empty()) {
       result.status = PathStatus::stuck;

@@ -32,6 +32,19 @@ void require_limits(const std::vector<double>& own, double common, Eigen::Index 
 
 }  // namespace
 
+void require_timing_limits(const TimingLimits& limits, Eigen::Index dof) {
+  require_limits(limits.velocity, limits.max_velocity, dof, "velocity");
+  require_limits(limits.acceleration, limits.max_acceleration, dof, "acceleration");
+}
+
+double joint_velocity_limit(const TimingLimits& limits, Eigen::Index j) {
+  return joint_limit(limits.velocity, limits.max_velocity, j);
+}
+
+double joint_acceleration_limit(const TimingLimits& limits, Eigen::Index j) {
+  return joint_limit(limits.acceleration, limits.max_acceleration, j);
+}
+
 double trapezoid_duration(double distance, const TimingLimits& limits) {
   const double d = std::abs(distance);
   const double v = limits.max_velocity, a = limits.max_acceleration;
@@ -41,8 +54,7 @@ double trapezoid_duration(double distance, const TimingLimits& limits) {
 
 std::vector<double> time_parameterise(const std::vector<Eigen::VectorXd>& waypoints, const TimingLimits& limits) {
   const Eigen::Index dof = waypoints.empty() ? 0 : waypoints.front().size();
-  require_limits(limits.velocity, limits.max_velocity, dof, "velocity");
-  require_limits(limits.acceleration, limits.max_acceleration, dof, "acceleration");
+  require_timing_limits(limits, dof);
   std::vector<double> t;
   t.reserve(waypoints.size());
   if (waypoints.empty()) return t;
@@ -54,9 +66,8 @@ std::vector<double> time_parameterise(const std::vector<Eigen::VectorXd>& waypoi
     for (Eigen::Index j = 0; j < dof; ++j) {
       const double travel = std::abs(waypoints[k][j] - waypoints[k - 1][j]);
       if (travel == 0.0) continue;
-      unit.max_velocity = std::min(unit.max_velocity, joint_limit(limits.velocity, limits.max_velocity, j) / travel);
-      unit.max_acceleration =
-          std::min(unit.max_acceleration, joint_limit(limits.acceleration, limits.max_acceleration, j) / travel);
+      unit.max_velocity = std::min(unit.max_velocity, joint_velocity_limit(limits, j) / travel);
+      unit.max_acceleration = std::min(unit.max_acceleration, joint_acceleration_limit(limits, j) / travel);
     }
     t.push_back(t.back() + (std::isinf(unit.max_velocity) ? 0.0 : trapezoid_duration(1.0, unit)));
   }

@@ -3,7 +3,7 @@
 (default and --all), plan (--json and --csv) and export --urdf, and every mesh given through
 model (--out and the --json report), run twice, the second time with the thread pools of the
 libraries rrsim links (OpenMP, TBB) held to one thread. rrsim itself starts no threads. The only
-bytes allowed to differ are the documented timing fields, stats.solve_us and stats.plan_us of
+bytes allowed to differ are the documented timing fields, stats.solve_us, stats.plan_us and stats.blend_us of
 the solutions and path files and "seconds" of the model report (wall time by nature), which are
 masked before comparing."""
 import argparse
@@ -15,7 +15,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import rrsim_run  # noqa: E402
 
-TIMING = re.compile(rb'("(?:solve_us|plan_us|seconds)": )[-0-9.eE+]+')
+TIMING = re.compile(rb'("(?:solve_us|plan_us|blend_us|seconds)": )[-0-9.eE+]+')
 SINGLE_THREAD = {"OMP_NUM_THREADS": "1", "OPENCV_FOR_THREADS_NUM": "1", "TBB_NUM_THREADS": "1"}
 
 

@@ -23,6 +23,10 @@ rrsim_add_test(path_tests
   SOURCES
     path_test.cpp
   LIBS rrsim::import rrsim::export)
+rrsim_add_test(path_blending_tests
+  SOURCES
+    path_blending_test.cpp
+  LIBS rrsim::kinematics)
 rrsim_add_test(middle_configurations_tests
   SOURCES
     middle_configurations_test.cpp

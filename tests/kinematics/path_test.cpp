@@ -99,10 +99,12 @@ TEST(PathPlanner, PullBackOnGeneratedScenes) {
 
 // The paper's pulling joint: on paper12, J3 (before wall1) turns step by step while the rest of
 // the arm follows. Its steps are the waypoints just before the goal: in each, J3 turns the same
-// way by at most the step. Then the slide brings the arm out, and the path is valid.
+// way by at most the step. Then the slide brings the arm out, and the path is valid. (The planned
+// waypoints themselves, not blended.)
 TEST(PathPlanner, PullingJointDrivesTheFirstPartOfTheRetraction) {
   const Scene scene = load_sample("paper12");
   PathOptions options;
+  options.blend = false;
   options.pull_joint = 3;
   const PathResult path = expect_valid_path(scene, options);
   ASSERT_EQ(path.pull_joint, 3);
@@ -212,12 +214,15 @@ TEST(PathPlanner, GoalSolvedAgainWithRoomWhereTheScenesOwnLeaveNone) {
 }
 
 // The final proof may take a segment's proof from the search (the very same certify_motion call):
-// what it reports must be what certify_motion of every segment, made afresh, reports.
+// what it reports must be what certify_motion of every segment, made afresh, reports. (The planned
+// waypoints; a blended trajectory's proof is made afresh on its samples: the test below.)
 TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);
     const Scene scene = load_sample(name);
-    const PathResult path = plan_path(scene);
+    PathOptions options;
+    options.blend = false;
+    const PathResult path = plan_path(scene, options);
     ASSERT_EQ(path.status, PathStatus::found) << path.failure;
     KinematicsWorkspace ws(scene.robot);
     double min_clearance = std::numeric_limits<double>::infinity();
@@ -233,18 +238,40 @@ TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
   }
 }
 
+// A blended trajectory's samples are proven run by run as polylines (certify_path); every chord
+// certified on its own afresh is valid too, and the whole path certified afresh as one polyline
+// measures the same least clearance to within the half millimetre a sample can miss.
+TEST(PathPlanner, BlendedProofHoldsChordByChordAndWhole) {
+  for (const char* name : {"paper12", "paper14"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_sample(name);
+    const PathResult path = plan_path(scene);
+    ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+    ASSERT_GT(path.planned_waypoints, 0);
+    KinematicsWorkspace ws(scene.robot);
+    for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+      const MotionCheck check = certify_motion(scene, ws, path.waypoints[k], path.waypoints[k + 1]);
+      EXPECT_TRUE(check.valid) << "chord " << k << ": " << check.problem;
+    }
+    const PathCertificate whole = certify_path(scene, ws, path.waypoints);
+    EXPECT_TRUE(whole.check.valid) << whole.check.problem;
+    EXPECT_NEAR(whole.check.min_clearance, path.min_clearance, 0.5e-3);
+  }
+}
+
 // Shortening (PathOptions::shorten) on the paper's scenes: the path keeps its ends and stays valid
 // by independent 1 mm samples, with under half the waypoints, no less clearance than the path it
 // shortens, less joint-space length and a shorter duration; the waypoints it keeps are the planned
-// path's own, in order.
+// path's own, in order (the planned waypoints themselves, not blended).
 TEST(PathPlanner, ShortenedPathKeepsItsClearanceWithFewerWaypoints) {
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);
     const Scene scene = load_sample(name);
-    const PathResult planned = plan_path(scene);
+    PathOptions options;
+    options.blend = false;
+    const PathResult planned = plan_path(scene, options);
     ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
     EXPECT_EQ(planned.shortened_from, 0);
-    PathOptions options;
     options.shorten = true;
     const PathResult shortened = expect_valid_path(scene, options);
     ASSERT_GE(shortened.waypoints.size(), 2u);
@@ -257,6 +284,36 @@ TEST(PathPlanner, ShortenedPathKeepsItsClearanceWithFewerWaypoints) {
     for (const Eigen::VectorXd& q : shortened.waypoints) {
       while (at < planned.waypoints.size() && planned.waypoints[at] != q) ++at;
       EXPECT_LT(at, planned.waypoints.size()) << "a waypoint the planned path does not have, or out of order";
+    }
+  }
+}
+
+// The blended trajectory (the default) on the paper's scenes: valid by independent 1 mm samples,
+// the same planned path (its waypoint count, events through every wall) run in less time than
+// stopping at each waypoint, stopping at few corners, its samples within every joint's limits.
+TEST(PathPlanner, BlendedTrajectoryPassesTheCornersAtSpeed) {
+  for (const char* name : {"paper12", "paper14"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_sample(name);
+    PathOptions stopping;
+    stopping.blend = false;
+    const PathResult planned = plan_path(scene, stopping);
+    ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
+    EXPECT_EQ(planned.planned_waypoints, 0);
+    EXPECT_EQ(planned.stops, planned.corners);
+    const PathResult blended = expect_valid_path(scene, PathOptions{});
+    ASSERT_EQ(blended.planned_waypoints, static_cast<int>(planned.waypoints.size()));
+    EXPECT_GT(blended.waypoints.size(), planned.waypoints.size());
+    EXPECT_EQ(blended.corners, planned.corners);
+    EXPECT_LT(4 * blended.stops, blended.corners);
+    EXPECT_LT(blended.t.back(), 0.5 * planned.t.back());
+    EXPECT_GT(blended.blend_us, 0.0);
+    EXPECT_EQ(blended.waypoints.back(), planned.waypoints.back());
+    for (std::size_t k = 0; k + 1 < blended.waypoints.size(); ++k) {
+      const double dt = blended.t[k + 1] - blended.t[k];
+      ASSERT_GT(dt, 0.0) << "sample " << k;
+      const double rate = (blended.waypoints[k + 1] - blended.waypoints[k]).cwiseAbs().maxCoeff() / dt;
+      EXPECT_LE(rate, stopping.timing.max_velocity * (1 + 1e-9)) << "chord " << k;
     }
   }
 }
@@ -625,6 +682,48 @@ TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
   }
   // Both outcomes occur, so the comparison means something.
   std::printf("certify_motion: %d motions proven, %d refuted\n", proven, refuted);
+  EXPECT_GT(proven, 30);
+  EXPECT_GT(refuted, 10);
+}
+
+// The same for polylines (certify_path, the pairs' budgets carried across the waypoints): a
+// bent motion of four segments it proves has every segment valid by dense sampling.
+TEST(MotionCertificate, NeverProvesAPolylineThatDenseSamplingRefutes) {
+  int proven = 0, refuted = 0;
+  for (const char* name : {"paper12", "paper14", "six"}) {
+    const Scene scene = load_sample(name);
+    KinematicsWorkspace ws(scene.robot);
+    IkOptions ik;
+    ik.all = true;
+    ik.max_candidates = 4;
+    const IkResult goals = solve_ik(scene, ik);
+    ASSERT_FALSE(goals.solutions.empty()) << name;
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    for (int k = 0; k < 300; ++k) {
+      const Eigen::VectorXd& centre = goals.solutions[static_cast<std::size_t>(k) % goals.solutions.size()].q;
+      const double reach = k % 2 == 0 ? 0.002 : 0.008;  // radians per segment
+      std::vector<Eigen::VectorXd> path{centre};
+      for (Eigen::Index i = 0; i < centre.size(); ++i) path[0][i] += 0.002 * noise(rng);
+      for (int s = 0; s < 4; ++s) {
+        Eigen::VectorXd next = path.back();
+        for (Eigen::Index i = 0; i < next.size(); ++i) next[i] += reach * noise(rng);
+        path.push_back(next);
+      }
+      const PathCertificate certified = certify_path(scene, ws, path);
+      if (!certified.check.valid) {
+        ++refuted;
+        EXPECT_LT(certified.segment, path.size() - 1);
+        continue;
+      }
+      ++proven;
+      for (std::size_t s = 0; s + 1 < path.size(); ++s) {
+        const MotionCheck dense = check_motion(scene, ws, path[s], path[s + 1], {.max_move = 2e-4});
+        EXPECT_TRUE(dense.valid) << name << " path " << k << " segment " << s << ": proven, but " << dense.problem;
+      }
+    }
+  }
+  std::printf("certify_path: %d polylines proven, %d refuted\n", proven, refuted);
   EXPECT_GT(proven, 30);
   EXPECT_GT(refuted, 10);
 }

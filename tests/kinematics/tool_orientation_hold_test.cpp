@@ -168,6 +168,7 @@ TEST(ToolOrientationHold, WithoutTheLimitTheWristTurnsWithinOneSegment) {
 TEST(ToolOrientationHold, ThePlannerReportsWhatItHeld) {
   const Scene scene = load_sample("paper14");
   PathOptions options;
+  options.blend = false;  // the planned waypoints, where the rotation is held
   options.hold_orientation = *scene.goal->rotation;
   const PathResult path = plan_path(scene, options);
   ASSERT_EQ(path.status, PathStatus::found) << path.failure;

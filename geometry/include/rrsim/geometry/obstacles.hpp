@@ -92,6 +92,10 @@ Wall make_wall(const Vec3& center, const Vec3& normal, const std::optional<Vec3>
 /// In-plane and normal coordinates (u, v, s) of a world point relative to the wall.
 Vec3 wall_coordinates(const Wall& wall, const Vec3& p_W);
 
+/// Index of the opening of `wall` nearest the world point p in the wall's plane (a gap by its u
+/// coordinate only, a hole by both), or wall.openings.size() when it has none.
+std::size_t nearest_opening(const Wall& wall, const Vec3& p_W);
+
 /// Whether a world point lies within the wall's extent in its plane (|u| <= width / 2 and
 /// |v| <= height / 2), whatever its distance from the plane.
 bool inside_extent(const Wall& wall, const Vec3& p_W);

@@ -19,7 +19,25 @@
 
 #include "rrsim/kinematics/path_validity.hpp"
 
+#include <vector>
+
 namespace rrsim {
+
+/// What certify_path() found: the check over the whole polyline, and the segment (k: path[k] ->
+/// path[k + 1]) on which the first failure lies, invalid_t being within that segment.
+struct PathCertificate {
+  MotionCheck check;
+  std::size_t segment = 0;
+};
+
+/// Proves or refutes the motion along the polyline path[0] -> path[1] -> ... (at least two
+/// waypoints) as below, the pairs carried across the waypoints: a pair is measured again only when
+/// the motion since its last measurement, on whichever segments, may have used up its clearance
+/// above the bound (each segment moving it at that segment's rate). The whole validity test at the
+/// two ends, the joint limits at each waypoint between. So a densely sampled curve costs about what
+/// one straight motion of its length does, not one proof per sample.
+PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const std::vector<Eigen::VectorXd>& path,
+                             const MotionOptions& options = {});
 
 /// Proves or refutes the motion qa -> qb (radians) as above; `samples` counts the configurations
 /// at which FK ran, min_clearance is the smallest obstacle clearance measured. Stops at the first

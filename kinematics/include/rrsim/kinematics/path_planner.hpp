@@ -50,9 +50,14 @@
 ///   scene's margin asks, each amount in turn, and each new solution is tried as above. A goal
 ///   that hugs an obstacle (the IK keeps only the margin) can leave the arm no room to slide
 ///   back past it; the same pose with the body a centimetre off the pillar often can.
+/// - Time stamps (PathOptions::blend, the default): the planned waypoints become a trajectory that
+///   passes the corners at speed (path_blending.hpp), handed out as its samples, every chord between
+///   them proven; the held orientation's and the pulling joint's statistics are of the planned
+///   waypoints. Without blending, the planned waypoints themselves, stopping at each (path_timing.hpp).
 /// Events of the path: path_events.hpp.
 
 #include "rrsim/kinematics/deadline.hpp"
+#include "rrsim/kinematics/path_blending.hpp"
 #include "rrsim/kinematics/path_events.hpp"
 #include "rrsim/kinematics/path_timing.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
@@ -114,6 +119,11 @@ struct PathOptions {
   double hold_wrist_turn_per_metre = 20.0;
   MotionOptions motion;
   TimingLimits timing;
+  /// The time stamps pass the corners at speed (path_blending.hpp): the path handed out is then
+  /// the blended trajectory's samples, every chord between them proven; false: the planned
+  /// waypoints themselves, the robot stopping at each (path_timing.hpp).
+  bool blend = true;
+  BlendOptions blending;
   std::function<void(const std::string&)> progress;  ///< called about once a second while planning
   Deadline deadline;            ///< checked in every loop of the planner and the goal IK; on expiry: PathStatus::expired
 };
@@ -126,13 +136,18 @@ struct PathResult {
   PathStatus status = PathStatus::stuck;
   std::string method;                     ///< "pull-back" or "waypoints"
   std::vector<Eigen::VectorXd> waypoints; ///< radians, start first, goal solution last
-  std::vector<double> t;                  ///< seconds (path_timing.hpp)
+  std::vector<double> t;                  ///< seconds (path_blending.hpp, or path_timing.hpp without blending)
+  int planned_waypoints = 0;              ///< waypoints as planned, before the blended trajectory was sampled (0: not blended)
+  int corners = 0;                        ///< inner waypoints as planned
+  int stops = 0;                          ///< of those, where the robot stops (all of them when not blended)
+  int slowed_corners = 0;                 ///< of those passed at speed, how many slower than the limits allow
   std::vector<PathEvent> events;          ///< in order of index
   double min_clearance = 0.0;             ///< over every checked sample, metres
   double mesh_clearance = 0.0;            ///< to the mesh obstacles themselves, over the same samples (+inf when none)
   double joint_length = 0.0;              ///< sum of |q_(k+1) - q_k|, radians
   double tool_length = 0.0;               ///< length of the tool tip's path, metres
-  double plan_us = 0.0;                   ///< wall time of planning (IK of the goal included)
+  double plan_us = 0.0;                   ///< wall time of planning (IK of the goal and the blended trajectory included)
+  double blend_us = 0.0;                  ///< of that, the blended trajectory's sampling and proof (0: not blended)
   int motion_samples = 0;                 ///< configurations measured on the final segments (certify_motion)
   int orientation_held = -1;              ///< waypoints with the held tool rotation (-1: none was asked for)
   int orientation_inner = 0;              ///< waypoints between the start and the goal

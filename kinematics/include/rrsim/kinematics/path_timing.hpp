@@ -23,6 +23,15 @@ struct TimingLimits {
   std::vector<double> acceleration;  ///< rad/s^2 per joint (scene solver.acceleration); empty: max_acceleration
 };
 
+/// Throws std::invalid_argument for limits that are not positive and finite, or per-joint lists
+/// whose length is not `dof`.
+void require_timing_limits(const TimingLimits& limits, Eigen::Index dof);
+
+/// Joint j's velocity limit (its own when the list has one, else the common one), rad/s.
+double joint_velocity_limit(const TimingLimits& limits, Eigen::Index j);
+/// Joint j's acceleration limit, rad/s^2.
+double joint_acceleration_limit(const TimingLimits& limits, Eigen::Index j);
+
 /// Duration of a rest-to-rest trapezoidal move of `distance` radians, seconds.
 double trapezoid_duration(double distance, const TimingLimits& limits);
 
