@@ -254,6 +254,7 @@ OmplRow run_ompl(const rrsim::Scene& scene, const Eigen::VectorXd& goal, rrsim::
 struct SceneNumbers {
   std::string name;
   RrsimRow pull_back;
+  RrsimRow stopping;  ///< the pull-back's planned waypoints themselves (no blended trajectory)
   RrsimRow waypoints;
   bool have_goal = false;
   OmplRow rrt_connect;
@@ -291,6 +292,8 @@ struct GeneratedNumbers {
   int success = 0;
   int blocked = 0;  ///< failures whose first wall the feed check blocks (feed_check.hpp)
   int planned_checked = 0, planned_blocked = 0;  ///< with --feed-check-all: planned scenes checked, and blocked (wrongly)
+  int blended = 0;                    ///< planned scenes whose time stamps are a blended trajectory
+  int corners = 0, stops = 0, slowed = 0;  ///< over the planned scenes: inner waypoints, stops there, slowed ones
   double median_ms = 0.0;
   double p99_ms = 0.0;
 };
@@ -325,7 +328,7 @@ FeedLine check_feed(int seed, const rrsim::Scene& scene) {
 GeneratedNumbers run_generated(const Options& opt) {
   GeneratedNumbers numbers;
   std::vector<std::string> feed_checks;
-  std::vector<double> ms;
+  std::vector<double> ms, blend_ms;
   std::map<std::string, std::vector<int>> failures;
   const auto section_started = Clock::now();
   std::vector<int> planned_seeds = opt.generated_seeds;
@@ -347,6 +350,11 @@ GeneratedNumbers run_generated(const Options& opt) {
       took_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
       if (result.status == rrsim::PathStatus::found) {
         ++numbers.success;
+        numbers.blended += result.planned_waypoints > 0 ? 1 : 0;
+        numbers.corners += result.corners;
+        numbers.stops += result.stops;
+        numbers.slowed += result.slowed_corners;
+        blend_ms.push_back(result.blend_us / 1000.0);
         if (opt.feed_check_all) {
           const FeedLine feed = check_feed(seed, generated.scene);
           ++numbers.planned_checked;
@@ -378,6 +386,9 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::printf("  planned %d of %d (%.1f%%), time per scene (IK included, failures too): median %.1f ms, 99th percentile %.1f ms\n",
               numbers.success, numbers.runs, numbers.runs ? 100.0 * numbers.success / numbers.runs : 0.0, numbers.median_ms,
               numbers.p99_ms);
+  std::printf("  time stamps of the planned ones: %d blended; the robot stops at %d of their %d corners and slows for "
+              "%d; the blended trajectory takes a median %.2f ms\n",
+              numbers.blended, numbers.stops, numbers.corners, numbers.slowed, median(blend_ms));
   std::vector<std::pair<std::string, std::vector<int>>> grouped(failures.begin(), failures.end());
   std::sort(grouped.begin(), grouped.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
   for (const auto& [reason, seeds] : grouped) {
@@ -450,7 +461,8 @@ int main(int argc, char** argv) {
       print_rrsim_row(name, "pull-back", numbers.pull_back);
       // The planned waypoints themselves, stopping at each (--stop-at-waypoints).
       options.blend = false;
-      print_rrsim_row(name, "stopping", run_rrsim(scene, options, opt.repeats));
+      numbers.stopping = run_rrsim(scene, options, opt.repeats);
+      print_rrsim_row(name, "stopping", numbers.stopping);
       options.blend = true;
       // The same shortened (PathOptions::shorten): fewer stops for the proofs it costs.
       options.shorten = true;
@@ -552,9 +564,14 @@ int main(int argc, char** argv) {
 
     std::printf("\n== Targets of issue 4 ==\n");
     const SceneNumbers& paper14 = scenes[1];
-    const bool p14 = paper14.pull_back.success() && paper14.pull_back.median_ms < kPaper14PullBackMs;
-    std::printf("  paper14 pull-back path, validity proven, < %.0f ms: %s %.2f ms: %s\n", kPaper14PullBackMs,
-                paper14.pull_back.success() ? "proven," : "NOT proven,", paper14.pull_back.median_ms, verdict(p14));
+    // The path as planned (its waypoints, each segment proven), and the default output, which also
+    // samples the blended trajectory and proves every chord of it.
+    for (const auto& [row, what] : {std::pair{&paper14.stopping, "as planned"},
+                                    std::pair{&paper14.pull_back, "with the blended trajectory proven too (default)"}}) {
+      const bool p14 = row->success() && row->median_ms < kPaper14PullBackMs;
+      std::printf("  paper14 pull-back path, validity proven, < %.0f ms, %s: %s %.2f ms: %s\n", kPaper14PullBackMs, what,
+                  row->success() ? "proven," : "NOT proven,", row->median_ms, verdict(p14));
+    }
     std::printf("  >= %.0fx faster than OMPL's median where OMPL succeeds, success where it does not: %s\n",
                 kSpeedupOverOmpl, verdict(speed_pass));
   }

@@ -213,6 +213,16 @@ TEST(PathPlanner, GoalSolvedAgainWithRoomWhereTheScenesOwnLeaveNone) {
   }
 }
 
+/// Options planning the waypoints themselves, stopping at each (no blended trajectory).
+PathOptions stopping_options() {
+  PathOptions options;
+  options.blend = false;
+  return options;
+}
+
+/// The path of `scene` as planned (stopping_options()).
+PathResult plan_stopping(const Scene& scene) { return plan_path(scene, stopping_options()); }
+
 // The final proof may take a segment's proof from the search (the very same certify_motion call):
 // what it reports must be what certify_motion of every segment, made afresh, reports. (The planned
 // waypoints; a blended trajectory's proof is made afresh on its samples: the test below.)
@@ -220,9 +230,7 @@ TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);
     const Scene scene = load_sample(name);
-    PathOptions options;
-    options.blend = false;
-    const PathResult path = plan_path(scene, options);
+    const PathResult path = plan_stopping(scene);
     ASSERT_EQ(path.status, PathStatus::found) << path.failure;
     KinematicsWorkspace ws(scene.robot);
     double min_clearance = std::numeric_limits<double>::infinity();
@@ -267,11 +275,10 @@ TEST(PathPlanner, ShortenedPathKeepsItsClearanceWithFewerWaypoints) {
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);
     const Scene scene = load_sample(name);
-    PathOptions options;
-    options.blend = false;
-    const PathResult planned = plan_path(scene, options);
+    const PathResult planned = plan_stopping(scene);
     ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
     EXPECT_EQ(planned.shortened_from, 0);
+    PathOptions options = stopping_options();
     options.shorten = true;
     const PathResult shortened = expect_valid_path(scene, options);
     ASSERT_GE(shortened.waypoints.size(), 2u);
@@ -295,9 +302,7 @@ TEST(PathPlanner, BlendedTrajectoryPassesTheCornersAtSpeed) {
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);
     const Scene scene = load_sample(name);
-    PathOptions stopping;
-    stopping.blend = false;
-    const PathResult planned = plan_path(scene, stopping);
+    const PathResult planned = plan_stopping(scene);
     ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
     EXPECT_EQ(planned.planned_waypoints, 0);
     EXPECT_EQ(planned.stops, planned.corners);
@@ -313,7 +318,7 @@ TEST(PathPlanner, BlendedTrajectoryPassesTheCornersAtSpeed) {
       const double dt = blended.t[k + 1] - blended.t[k];
       ASSERT_GT(dt, 0.0) << "sample " << k;
       const double rate = (blended.waypoints[k + 1] - blended.waypoints[k]).cwiseAbs().maxCoeff() / dt;
-      EXPECT_LE(rate, stopping.timing.max_velocity * (1 + 1e-9)) << "chord " << k;
+      EXPECT_LE(rate, PathOptions{}.timing.max_velocity * (1 + 1e-9)) << "chord " << k;
     }
   }
 }
@@ -639,7 +644,7 @@ TEST(MotionCertificate, FindsTheWallOnTheWayWithFewerSamples) {
 // Soundness: the certificate never proves a motion that dense sampling (0.2 mm) refutes, on
 // random motions about the reference solutions' neighbourhood of walls, holes and gaps.
 TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
-  int proven = 0, refuted = 0;
+  int proven = 0, refuted = 0, polylines_proven = 0, polylines_refuted = 0;
   for (const char* name : {"paper12", "paper14", "six"}) {
     const Scene scene = load_sample(name);
     KinematicsWorkspace ws(scene.robot);
@@ -679,27 +684,8 @@ TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
       if (!check_configuration(scene, ws, qa, free).valid || !check_configuration(scene, ws, qb, free).valid) continue;
       compare(qa, qb, "motion " + std::to_string(k));
     }
-  }
-  // Both outcomes occur, so the comparison means something.
-  std::printf("certify_motion: %d motions proven, %d refuted\n", proven, refuted);
-  EXPECT_GT(proven, 30);
-  EXPECT_GT(refuted, 10);
-}
-
-// The same for polylines (certify_path, the pairs' budgets carried across the waypoints): a
-// bent motion of four segments it proves has every segment valid by dense sampling.
-TEST(MotionCertificate, NeverProvesAPolylineThatDenseSamplingRefutes) {
-  int proven = 0, refuted = 0;
-  for (const char* name : {"paper12", "paper14", "six"}) {
-    const Scene scene = load_sample(name);
-    KinematicsWorkspace ws(scene.robot);
-    IkOptions ik;
-    ik.all = true;
-    ik.max_candidates = 4;
-    const IkResult goals = solve_ik(scene, ik);
-    ASSERT_FALSE(goals.solutions.empty()) << name;
-    std::mt19937_64 rng(11);
-    std::normal_distribution<double> noise(0.0, 1.0);
+    // Polylines (certify_path, the pairs' budgets carried across the waypoints): a bent motion of
+    // four segments it proves has every segment valid by dense sampling.
     for (int k = 0; k < 300; ++k) {
       const Eigen::VectorXd& centre = goals.solutions[static_cast<std::size_t>(k) % goals.solutions.size()].q;
       const double reach = k % 2 == 0 ? 0.002 : 0.008;  // radians per segment
@@ -712,20 +698,24 @@ TEST(MotionCertificate, NeverProvesAPolylineThatDenseSamplingRefutes) {
       }
       const PathCertificate certified = certify_path(scene, ws, path);
       if (!certified.check.valid) {
-        ++refuted;
+        ++polylines_refuted;
         EXPECT_LT(certified.segment, path.size() - 1);
         continue;
       }
-      ++proven;
+      ++polylines_proven;
       for (std::size_t s = 0; s + 1 < path.size(); ++s) {
         const MotionCheck dense = check_motion(scene, ws, path[s], path[s + 1], {.max_move = 2e-4});
-        EXPECT_TRUE(dense.valid) << name << " path " << k << " segment " << s << ": proven, but " << dense.problem;
+        EXPECT_TRUE(dense.valid) << name << " polyline " << k << " segment " << s << ": proven, but " << dense.problem;
       }
     }
   }
-  std::printf("certify_path: %d polylines proven, %d refuted\n", proven, refuted);
+  // Both outcomes occur, so the comparison means something.
+  std::printf("certify_motion: %d motions proven, %d refuted; certify_path: %d polylines proven, %d refuted\n",
+              proven, refuted, polylines_proven, polylines_refuted);
   EXPECT_GT(proven, 30);
   EXPECT_GT(refuted, 10);
+  EXPECT_GT(polylines_proven, 30);
+  EXPECT_GT(polylines_refuted, 10);
 }
 
 TEST(PathTiming, TrapezoidAndTriangleMeetAtTheCornerDistance) {
