@@ -28,6 +28,7 @@ struct Window {
   double width = 0.0;
   Eigen::VectorXd point, velocity, change;
   std::size_t corner = 0;  ///< the waypoint it belongs to
+  bool blend = false;      ///< a blend, off the path's segments (else a stop's or an end's, on a segment)
 };
 
 /// The path with consecutive equal waypoints passed as one.
@@ -65,6 +66,7 @@ class CornerTiming {
       if (k < m && !modes[k].stop) {
         const double tau = tau_in_[k];
         out.push_back(window(arrive - tau, tau, path_[k] - tau * v_in, v_in, velocity_[k] - v_in, k));
+        out.back().blend = true;
         depart = arrive;
         continue;
       }
@@ -145,11 +147,11 @@ class CornerTiming {
   std::vector<double> tau_in_, tau_out_;
 };
 
-/// A sample of the trajectory and the waypoint whose window it is in.
+/// A sample of the trajectory, and the blend the chord into it belongs to.
 struct Sample {
   double t = 0.0;
   Eigen::VectorXd q;
-  std::size_t corner = 0;
+  int blend = -1;  ///< the corner whose blend the chord from the previous sample is part of; -1: on a segment
 };
 
 /// The windows sampled at `period` (at least two chords each; a constant-velocity stretch between
@@ -163,13 +165,20 @@ std::vector<Sample> sample_windows(const std::vector<Window>& windows, double pe
       Eigen::VectorXd q = w.point + u * w.velocity;
       if (w.width > 0.0) q += (u * u / (2.0 * w.width)) * w.change;
       const double t = w.start + u;
+      // The chord from a window's first sample back is a constant-velocity stretch on a segment.
+      const int blend = w.blend && i > 0 ? static_cast<int>(w.corner) : -1;
       if (!samples.empty() && t <= samples.back().t + kSameTime) {
-        // The later window's own start (a stop's exact waypoint) stands for both; a chord's time
-        // and displacement stay those of the trajectory, so its mean velocity stays exact.
-        if (samples.size() > 1) samples.back() = {t, std::move(q), w.corner};
+        // The later sample (a window's own start: a stop's exact waypoint) stands for both; the
+        // chord into it is a blend's where either is, so that it is proven. Its time and
+        // displacement stay the trajectory's, so its mean velocity stays exact.
+        if (samples.size() > 1) {
+          samples.back().t = t;
+          samples.back().q = std::move(q);
+          if (blend >= 0) samples.back().blend = blend;
+        }
         continue;
       }
-      samples.push_back({t, std::move(q), w.corner});
+      samples.push_back({t, std::move(q), blend});
     }
   }
   return samples;
@@ -255,20 +264,24 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
     samples = sample_windows(windows, options.sample_period);
     samples.front().q = distinct.front();
     samples.back().q = distinct.back();
-    // Each corner's run: its window's samples and the constant-velocity chord on to the next
-    // window, which either corner's demotion changes.
+    // Each blend's chords, proven as one polyline; every other chord lies on a segment of the
+    // path, whose own proof holds for it.
     std::vector<std::size_t> failed;
-    result.proof = {.min_clearance = kUnmeasured, .mesh_clearance = kUnmeasured};
+    result.proof = MotionCheck{};
+    result.proof.min_clearance = result.proof.mesh_clearance = kUnmeasured;
     for (std::size_t begin = 0; begin + 1 < samples.size();) {
+      const int blend = samples[begin + 1].blend;
       std::size_t end = begin + 1;
-      while (end + 1 < samples.size() && samples[end].corner == samples[begin].corner) ++end;
-      std::vector<Eigen::VectorXd> run;
-      for (std::size_t i = begin; i <= end; ++i) run.push_back(samples[i].q);
-      const PathCertificate& proof = proven(run);
-      add_proof(result.proof, proof.check);
-      if (!proof.check.valid) {
-        failed.push_back(samples[begin].corner);
-        if (begin + proof.segment + 1 == end) failed.push_back(samples[end].corner);
+      while (end + 1 < samples.size() && samples[end + 1].blend == blend) ++end;
+      if (blend >= 0) {
+        const std::vector<Eigen::VectorXd> run = [&] {
+          std::vector<Eigen::VectorXd> qs;
+          for (std::size_t i = begin; i <= end; ++i) qs.push_back(samples[i].q);
+          return qs;
+        }();
+        const PathCertificate& proof = proven(run);
+        add_proof(result.proof, proof.check);
+        if (!proof.check.valid) failed.push_back(static_cast<std::size_t>(blend));
       }
       begin = end;
     }

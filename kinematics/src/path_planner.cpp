@@ -816,8 +816,8 @@ class Planner {
 /// Measures the final path with the motion check of every segment; returns the first problem
 /// (empty when every segment and the goal configuration are valid: the path's claim holds).
 /// A segment whose very check the search already made (segment_proofs.hpp) takes that proof;
-/// `whole`, when given, is the proof of the whole path made already (a blended trajectory's, whose
-/// chords are proven run by run: path_blending.hpp).
+/// `whole`, when given, is the proof of the whole path made already (a blended trajectory's: see
+/// blend()).
 std::string measure(const Scene& scene, PathResult& result, const MotionOptions& motion,
                     const detail::SegmentProofs& proofs, const MotionCheck* whole = nullptr) {
   KinematicsWorkspace ws(scene.robot);
@@ -860,18 +860,24 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
   return problem;
 }
 
-/// The path's time stamps passing its corners at speed (path_blending.hpp): its waypoints become
-/// the blended trajectory's samples, measured again. Unchanged where some chord is not proven.
+/// The path's time stamps passing its corners at speed (path_blending.hpp): its waypoints, proven
+/// by measure(), become the blended trajectory's samples. The blends are proven afresh; the other
+/// chords lie on the path's segments, so the path's proof holds for them, and its least clearance
+/// and configurations measured count with the blends'. Unchanged where some blend is not proven.
 void blend(const Scene& scene, const PathOptions& options, Planner& planner, PathResult& result) {
   const auto started = Clock::now();
   const BlendedTrajectory blended = blend_corners(
       result.waypoints, options.timing,
       [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run); }, options.blending);
   if (!blended.proven) return;
+  MotionCheck proof = blended.proof;
+  proof.min_clearance = std::min(proof.min_clearance, result.min_clearance);
+  proof.mesh_clearance = std::min(proof.mesh_clearance, result.mesh_clearance);
+  proof.samples += result.motion_samples;
   PathResult sampled = result;
   sampled.waypoints = blended.waypoints;
   sampled.t = blended.t;
-  if (!measure(scene, sampled, options.motion, planner.proofs(), &blended.proof).empty()) return;
+  if (!measure(scene, sampled, options.motion, planner.proofs(), &proof).empty()) return;
   sampled.planned_waypoints = static_cast<int>(result.waypoints.size());
   sampled.corners = blended.corners;
   sampled.stops = blended.stops;

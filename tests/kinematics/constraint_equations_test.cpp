@@ -87,7 +87,9 @@ TEST(ConstraintEquations, RotationLogIsAccurateEverywhere) {
       const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
       const Vec3 w = rotation_log(R);
       EXPECT_NEAR(w.norm(), angle, 1e-9);
-      if (angle > 1e-6) EXPECT_LT((w.normalized() - axis).norm(), 1e-5) << angle;
+      if (angle > 1e-6) {
+        EXPECT_LT((w.normalized() - axis).norm(), 1e-5) << angle;
+      }
     }
   }
 }

@@ -66,7 +66,9 @@ TEST(IkSolver, AllSolutionsAreDistinctAndSortedByClearance) {
   expect_valid_solutions(scene, result, "paper14 --all");
   EXPECT_GE(result.solutions.size(), 2u);
   for (std::size_t a = 0; a < result.solutions.size(); ++a) {
-    if (a > 0) EXPECT_GE(result.solutions[a - 1].report.min_clearance, result.solutions[a].report.min_clearance);
+    if (a > 0) {
+      EXPECT_GE(result.solutions[a - 1].report.min_clearance, result.solutions[a].report.min_clearance);
+    }
     for (std::size_t b = a + 1; b < result.solutions.size(); ++b) {
       EXPECT_GT((result.solutions[a].q - result.solutions[b].q).cwiseAbs().maxCoeff(), 1e-3);
     }
@@ -81,7 +83,9 @@ TEST(IkSolver, TouchedBallBecomesAContactLimit) {
   KinematicsWorkspace ws(scene.robot);
   const ValidityReport report = check_configuration(scene, ws, result.solutions.front().q);
   for (const ObstacleClearance& c : report.obstacles) {
-    if (!std::holds_alternative<Wall>(scene.obstacles[c.obstacle].shape)) EXPECT_GT(c.clearance, 0.0);
+    if (!std::holds_alternative<Wall>(scene.obstacles[c.obstacle].shape)) {
+      EXPECT_GT(c.clearance, 0.0);
+    }
   }
 }
 

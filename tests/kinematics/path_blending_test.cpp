@@ -31,7 +31,9 @@ void expect_within_limits(const BlendedTrajectory& b, const TimingLimits& limits
   double previous_mid = 0.0;
   for (std::size_t i = 0; i + 1 <= b.waypoints.size(); ++i) {
     const bool last = i + 1 == b.waypoints.size();
-    if (!last) ASSERT_GT(b.t[i + 1], b.t[i]) << "sample " << i;
+    if (!last) {
+      ASSERT_GT(b.t[i + 1], b.t[i]) << "sample " << i;
+    }
     const Eigen::VectorXd v = last ? Eigen::VectorXd::Zero(dof) : chord_velocity(b, i);
     const double mid = last ? b.t.back() : 0.5 * (b.t[i] + b.t[i + 1]);
     for (Eigen::Index j = 0; j < dof; ++j) {

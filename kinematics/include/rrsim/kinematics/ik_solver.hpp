@@ -38,10 +38,10 @@ struct IkOptions {
   IkMethod method = IkMethod::automatic;
   bool all = false;             ///< enumerate all branch combinations
   int max_candidates = 64;      ///< with `all`, at most this many combinations
-  ConvergenceTolerance tolerance;
+  ConvergenceTolerance tolerance{};
   int max_iterations = 200;
   bool record_history = false;  ///< keep the residual per iteration of the first candidate
-  Deadline deadline;            ///< checked before each candidate; on expiry the solve stops (IkResult::expired)
+  Deadline deadline{};          ///< checked before each candidate; on expiry the solve stops (IkResult::expired)
 };
 
 /// One valid solution.

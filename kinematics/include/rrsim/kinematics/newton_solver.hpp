@@ -20,7 +20,7 @@ namespace rrsim {
 /// Options of the Newton solver.
 struct NewtonOptions {
   int max_iterations = 100;
-  ConvergenceTolerance tolerance;
+  ConvergenceTolerance tolerance{};
   double damping = 1e-2;   ///< lambda^2 = damping |r|^2
   double max_step = 0.5;   ///< radians per joint per iteration (0.35 took one more iteration on paper14 and on the median generated scene)
   bool record_history = false;

@@ -24,8 +24,10 @@
 /// the sample period (at least two chords); a constant-velocity stretch between windows is one
 /// straight chord on its segment. The mean velocity over a chord is the trajectory's velocity at
 /// the chord's midpoint, so the samples' finite differences keep the velocity and acceleration
-/// limits too. Every chord must be proven (`prove`); a corner any of whose chords fails is demoted
-/// as above, and the samples made again.
+/// limits too. Every chord off the path's own segments -- a blend's -- is proven (`prove`, each
+/// blend's chords as one polyline); every other chord lies on a segment of the path, so the path's
+/// own proof holds for it. A corner whose blend fails is demoted as above and the samples made
+/// again.
 
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_timing.hpp"
@@ -51,8 +53,8 @@ struct BlendedTrajectory {
   int stops = 0;                           ///< of those, where the robot stops
   int slowed = 0;                          ///< of those passed at speed, how many at a reduced speed
   bool proven = true;                      ///< every chord passed the proof (else the samples are of no use)
-  /// The proofs of the samples' runs together (one run's end is the next one's start): valid when
-  /// every run is, the least clearances, the configurations measured.
+  /// The blends' proofs together: valid when every blend's is, their least clearances, the
+  /// configurations measured (the chords on the path's segments are not in it).
   MotionCheck proof;
 };
 
@@ -61,8 +63,8 @@ struct BlendedTrajectory {
 using PolylineProof = std::function<PathCertificate(const std::vector<Eigen::VectorXd>&)>;
 
 /// The trajectory above through `path` (at least one waypoint; consecutive equal waypoints are
-/// passed as one). Each corner's samples, with the stretch to the next corner's, are proven as one
-/// polyline by `prove` (null: every chord counts as proven, the timing alone). Throws
+/// passed as one), whose segments are taken as proven. Each blend's chords are proven as one
+/// polyline by `prove` (null: every blend counts as proven, the timing alone). Throws
 /// std::invalid_argument as time_parameterise() does for bad limits.
 BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const TimingLimits& limits,
                                 const PolylineProof& prove, const BlendOptions& options = {});

@@ -17,10 +17,10 @@ namespace rrsim {
 
 /// Per-joint limits of the time parameterisation.
 struct TimingLimits {
-  double max_velocity = 1.0;         ///< rad/s, every joint without its own
-  double max_acceleration = 2.0;     ///< rad/s^2, every joint without its own
-  std::vector<double> velocity;      ///< rad/s per joint (scene solver.velocity); empty: max_velocity
-  std::vector<double> acceleration;  ///< rad/s^2 per joint (scene solver.acceleration); empty: max_acceleration
+  double max_velocity = 1.0;           ///< rad/s, every joint without its own
+  double max_acceleration = 2.0;       ///< rad/s^2, every joint without its own
+  std::vector<double> velocity{};      ///< rad/s per joint (scene solver.velocity); empty: max_velocity
+  std::vector<double> acceleration{};  ///< rad/s^2 per joint (scene solver.acceleration); empty: max_acceleration
 };
 
 /// Throws std::invalid_argument for limits that are not positive and finite, or per-joint lists

@@ -24,7 +24,7 @@ struct MotionOptions {
 struct MotionCheck {
   bool valid = true;
   double invalid_t = 1.0;     ///< the first sampled t that failed (1 when valid)
-  std::string problem;        ///< that sample's first problem, empty when valid
+  std::string problem{};      ///< that sample's first problem, empty when valid
   double min_clearance = 0.0; ///< smallest obstacle clearance over the samples checked, metres
   double mesh_clearance = 0.0; ///< smallest clearance to the mesh obstacles themselves (+inf when none)
   int samples = 0;
