@@ -15,9 +15,10 @@
 /// blend is not proven) the robot slows to rest at q_k along l_(k-1) and starts again along
 /// l_k, each over 2 tau with v = 0 on the other side: on the segments themselves. T_k is the
 /// least time within every joint's velocity limit, raised until the blends at its two ends do
-/// not overlap (tau at k + tau at k + 1 <= T_k); a corner whose blend failed its proof is run
-/// slower (T of both its segments divided by 1/2, then 1/4), since a blend's deviation from the
-/// corner grows with the square of the speed, and after that it is a stop.
+/// not overlap (tau at k + tau at k + 1 <= T_k); a corner whose blend failed its proof is passed
+/// slower (both its segments at half, then a quarter of their speed: T doubled, then quadrupled),
+/// since a blend's deviation from the corner grows with the square of the speed, and after that it
+/// is a stop.
 ///
 /// The trajectory is handed out as samples: the waypoints of a path (spec section 4) between
 /// which the robot moves linearly, each with its time. Each blend or stop window is sampled at
