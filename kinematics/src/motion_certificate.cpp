@@ -65,6 +65,17 @@ bool within_limits(const Chain& chain, const Eigen::VectorXd& q, double slack) {
 
 }  // namespace
 
+void add_check(MotionCheck& total, const MotionCheck& part) {
+  if (total.valid && !part.valid) {
+    total.invalid_t = part.invalid_t;
+    total.problem = part.problem;
+  }
+  total.valid = total.valid && part.valid;
+  total.min_clearance = std::min(total.min_clearance, part.min_clearance);
+  total.mesh_clearance = std::min(total.mesh_clearance, part.mesh_clearance);
+  total.samples += part.samples;
+}
+
 PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const std::vector<Eigen::VectorXd>& path,
                              const MotionOptions& options) {
   PathCertificate certificate;
@@ -74,14 +85,8 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
     // Against meshes the sampled check, segment by segment.
     result.min_clearance = result.mesh_clearance = kInf;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-      const MotionCheck check = check_motion(scene, ws, path[k], path[k + 1], options);
-      result.samples += check.samples;
-      result.min_clearance = std::min(result.min_clearance, check.min_clearance);
-      result.mesh_clearance = std::min(result.mesh_clearance, check.mesh_clearance);
-      if (!check.valid) {
-        result.valid = false;
-        result.invalid_t = check.invalid_t;
-        result.problem = check.problem;
+      add_check(result, check_motion(scene, ws, path[k], path[k + 1], options));
+      if (!result.valid) {
         certificate.segment = k;
         return certificate;
       }

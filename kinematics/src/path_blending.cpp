@@ -206,14 +206,6 @@ class RunProofs {
   std::unordered_map<std::string, PathCertificate> known_;
 };
 
-/// `total` with the proof of one more run.
-void add_proof(MotionCheck& total, const MotionCheck& run) {
-  total.valid = total.valid && run.valid;
-  total.min_clearance = std::min(total.min_clearance, run.min_clearance);
-  total.mesh_clearance = std::min(total.mesh_clearance, run.mesh_clearance);
-  total.samples += run.samples;
-}
-
 /// Passes corner k slower, or (after options.slower_tries halvings) at rest. False when it is
 /// the path's first or last waypoint or a stop already: nothing is left to demote.
 bool demote(std::vector<CornerMode>& modes, std::size_t k, const BlendOptions& options) {
@@ -274,13 +266,10 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
       std::size_t end = begin + 1;
       while (end + 1 < samples.size() && samples[end + 1].blend == blend) ++end;
       if (blend >= 0) {
-        const std::vector<Eigen::VectorXd> run = [&] {
-          std::vector<Eigen::VectorXd> qs;
-          for (std::size_t i = begin; i <= end; ++i) qs.push_back(samples[i].q);
-          return qs;
-        }();
+        std::vector<Eigen::VectorXd> run;
+        for (std::size_t i = begin; i <= end; ++i) run.push_back(samples[i].q);
         const PathCertificate& proof = proven(run);
-        add_proof(result.proof, proof.check);
+        add_check(result.proof, proof.check);
         if (!proof.check.valid) failed.push_back(static_cast<std::size_t>(blend));
       }
       begin = end;

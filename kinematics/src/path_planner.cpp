@@ -824,18 +824,12 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
   std::string problem;
   const ValidityReport goal = check_configuration(scene, ws, result.waypoints.back());
   if (!goal.valid) problem = "the last waypoint is not a valid goal configuration: " + goal.problems.front();
-  result.min_clearance = std::numeric_limits<double>::infinity();
-  result.mesh_clearance = std::numeric_limits<double>::infinity();
   result.joint_length = result.tool_length = 0.0;
-  result.motion_samples = 0;
-  auto count = [&](const MotionCheck& check) {
-    result.min_clearance = std::min(result.min_clearance, check.min_clearance);
-    result.mesh_clearance = std::min(result.mesh_clearance, check.mesh_clearance);
-    result.motion_samples += check.samples;
-  };
+  MotionCheck total;
+  total.min_clearance = total.mesh_clearance = std::numeric_limits<double>::infinity();
   if (whole) {
     if (!whole->valid && problem.empty()) problem = "the path fails its proof: " + whole->problem;
-    count(*whole);
+    add_check(total, *whole);
   }
   // The tool's path: eight samples over a segment, one over a blended trajectory's chord.
   const int tool_samples = whole ? 1 : 8;
@@ -846,7 +840,7 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
       const MotionCheck* proven = proofs.find(scene, a, b, motion);
       const MotionCheck check = proven ? *proven : certify_motion(scene, ws, a, b, motion);
       if (!check.valid && problem.empty()) problem = "segment " + std::to_string(k) + " fails: " + check.problem;
-      count(check);
+      add_check(total, check);
     }
     result.joint_length += (b - a).norm();
     Vec3 previous = tool_pose(scene.robot, a).translation();
@@ -857,6 +851,9 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
       previous = ws.tool.translation();
     }
   }
+  result.min_clearance = total.min_clearance;
+  result.mesh_clearance = total.mesh_clearance;
+  result.motion_samples = total.samples;
   return problem;
 }
 
@@ -871,9 +868,11 @@ void blend(const Scene& scene, const PathOptions& options, Planner& planner, Pat
       [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run); }, options.blending);
   if (!blended.proven) return;
   MotionCheck proof = blended.proof;
-  proof.min_clearance = std::min(proof.min_clearance, result.min_clearance);
-  proof.mesh_clearance = std::min(proof.mesh_clearance, result.mesh_clearance);
-  proof.samples += result.motion_samples;
+  MotionCheck planned;
+  planned.min_clearance = result.min_clearance;
+  planned.mesh_clearance = result.mesh_clearance;
+  planned.samples = result.motion_samples;
+  add_check(proof, planned);
   PathResult sampled = result;
   sampled.waypoints = blended.waypoints;
   sampled.t = blended.t;

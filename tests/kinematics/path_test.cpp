@@ -246,9 +246,10 @@ TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
   }
 }
 
-// A blended trajectory's samples are proven run by run as polylines (certify_path); every chord
-// certified on its own afresh is valid too, and the whole path certified afresh as one polyline
-// measures the same least clearance to within the half millimetre a sample can miss.
+// A blended trajectory's blends are proven as polylines (certify_path), its other chords by the
+// planned segments they lie on; every chord certified on its own afresh is valid too, and the whole
+// path certified afresh as one polyline measures the same least clearance to within the half
+// millimetre a sample can miss.
 TEST(PathPlanner, BlendedProofHoldsChordByChordAndWhole) {
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);

@@ -23,6 +23,11 @@
 
 namespace rrsim {
 
+/// Adds the check of one more part of a motion to `total` (begun as a MotionCheck with infinite
+/// clearances): valid while every part is, the least clearances, the configurations measured.
+/// The first failing part's t and problem are kept.
+void add_check(MotionCheck& total, const MotionCheck& part);
+
 /// What certify_path() found: the check over the whole polyline, and the segment (k: path[k] ->
 /// path[k + 1]) on which the first failure lies, invalid_t being within that segment.
 struct PathCertificate {

@@ -53,7 +53,7 @@ struct BlendedTrajectory {
   int corners = 0;                         ///< inner waypoints of the path
   int stops = 0;                           ///< of those, where the robot stops
   int slowed = 0;                          ///< of those passed at speed, how many at a reduced speed
-  bool proven = true;                      ///< every chord passed the proof (else the samples are of no use)
+  bool proven = true;                      ///< every blend passed its proof (else the samples are of no use)
   /// The blends' proofs together: valid when every blend's is, their least clearances, the
   /// configurations measured (the chords on the path's segments are not in it).
   MotionCheck proof;
