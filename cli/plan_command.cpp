@@ -38,6 +38,7 @@ struct PlanOptions {
   bool feed_check = false;       ///< where no path is found: the feed check of the first wall (feed_check.hpp)
   bool shorten = false;          ///< PathOptions::shorten
   bool stop_at_waypoints = false;  ///< !PathOptions::blend
+  double sample_period = BlendOptions{}.sample_period;  ///< seconds, BlendOptions::sample_period
 };
 
 /// The tool rotation `--hold-orientation` names: the goal's, the start's, or roll,pitch,yaw in degrees.
@@ -110,6 +111,7 @@ int run_plan(const PlanOptions& options) {
   plan.hold_wrist_turn_per_metre = options.hold_wrist_rate;
   plan.shorten = options.shorten;
   plan.blend = !options.stop_at_waypoints;
+  plan.blending.sample_period = options.sample_period;
   if (!options.pull_joint.empty()) {
     if (options.method != PathMethod::pull_back) {
       throw InputError("command line", 0, "--pull-joint", "a pulling joint needs --method pull-back");
@@ -169,7 +171,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber);
   plan->add_option("--max-acceleration", options->max_acceleration,
                    "rad/s^2 of every joint for the time stamps (default: the scene's solver.acceleration in "
-                   "deg/s^2, else 2 rad/s^2; trapezoidal profile, stopping at each waypoint)")
+                   "deg/s^2, else 2 rad/s^2; the blends at the corners and the stops keep it)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--hold-orientation", options->hold_orientation,
                    "the tool rotation the wrist holds along the path where the obstacles allow it: goal, start, "
@@ -194,6 +196,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                  "segment), instead of the default trajectory that passes the corners at speed (constant-"
                  "acceleration blends, written as samples every chord between which is proven; paper14: 33 -> "
                  "10 s)");
+  plan->add_option("--sample-period", options->sample_period,
+                   "seconds between the samples written inside a blend or a stop (default 0.02; a constant-velocity "
+                   "stretch is one chord whatever the period)")
+      ->check(CLI::Range(0.001, 1.0));
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

@@ -116,7 +116,9 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
     if (path.slowed_corners > 0) out << " and slows for " << path.slowed_corners;
     out << ", every chord between the samples proven)\n";
   } else {
-    out << " (trapezoidal per segment, stopping at each waypoint)\n";
+    out << " (trapezoidal per segment, stopping at each waypoint";
+    if (!path.blend_skipped.empty()) out << ", not blended: " << path.blend_skipped;
+    out << ")\n";
   }
   for (const PathEvent& e : path.events) out << "  @" << e.index << ": " << e.text << "\n";
   return out.str();

@@ -266,6 +266,11 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
       std::size_t end = begin + 1;
       while (end + 1 < samples.size() && samples[end + 1].blend == blend) ++end;
       if (blend >= 0) {
+        if (options.deadline.expired()) {
+          result.proven = false;
+          result.expired = true;
+          return result;
+        }
         std::vector<Eigen::VectorXd> run;
         for (std::size_t i = begin; i <= end; ++i) run.push_back(samples[i].q);
         const PathCertificate& proof = proven(run);

@@ -863,10 +863,15 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
 /// and configurations measured count with the blends'. Unchanged where some blend is not proven.
 void blend(const Scene& scene, const PathOptions& options, Planner& planner, PathResult& result) {
   const auto started = Clock::now();
+  BlendOptions blending = options.blending;
+  blending.deadline = options.deadline;
   const BlendedTrajectory blended = blend_corners(
       result.waypoints, options.timing,
-      [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run); }, options.blending);
-  if (!blended.proven) return;
+      [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run); }, blending);
+  if (!blended.proven) {
+    result.blend_skipped = blended.expired ? "the time ran out while blending" : "a blend could not be proven";
+    return;
+  }
   MotionCheck proof = blended.proof;
   MotionCheck planned;
   planned.min_clearance = result.min_clearance;
@@ -876,7 +881,10 @@ void blend(const Scene& scene, const PathOptions& options, Planner& planner, Pat
   PathResult sampled = result;
   sampled.waypoints = blended.waypoints;
   sampled.t = blended.t;
-  if (!measure(scene, sampled, options.motion, planner.proofs(), &proof).empty()) return;
+  if (!measure(scene, sampled, options.motion, planner.proofs(), &proof).empty()) {
+    result.blend_skipped = "the blended trajectory failed its final check";
+    return;
+  }
   sampled.planned_waypoints = static_cast<int>(result.waypoints.size());
   sampled.corners = blended.corners;
   sampled.stops = blended.stops;

@@ -110,6 +110,12 @@ add_test(NAME cli.plan_passes_rrcheck.paper12_shorten
                  --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
                  --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --shorten)
 set_tests_properties(cli.plan_passes_rrcheck.paper12_shorten PROPERTIES TIMEOUT 300)
+# A blended trajectory sampled coarsely (`--sample-period 0.1`: longer chords inside the blends).
+add_test(NAME cli.plan_passes_rrcheck.paper12_coarse_samples
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
+                 --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
+                 --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --sample-period 0.1)
+set_tests_properties(cli.plan_passes_rrcheck.paper12_coarse_samples PROPERTIES TIMEOUT 300)
 # The desk must get a path too; its goal lies beside the books, so the path may cross no wall.
 add_test(NAME cli.plan_passes_rrcheck.desk
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py

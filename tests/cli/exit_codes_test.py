@@ -42,6 +42,8 @@ def main():
         (["export", paper14, "--urdf", os.path.join(broken, "x.urdf")], 2, "x.urdf"),  # a file is no folder
         (["export", paper14], 2, "--urdf"),
         (["plan", paper14, "--timeout", "0.001"], 1, "time budget of 0.001 s exhausted while "),  # solving or planning
+        (["plan", paper14, "--sample-period", "0"], 2, "--sample-period"),
+        (["plan", paper14, "--sample-period", "5"], 2, "--sample-period"),
     ]
     slow_cases = [
         # No path on six; the feed check says its first wall is not what blocks it.

@@ -137,6 +137,45 @@ TEST(PathBlending, ACornerWhoseBlendIsNotProvenIsSlowedThenStopped) {
   }
 }
 
+TEST(PathBlending, AnExpiredDeadlineLeavesTheTrajectoryUnproven) {
+  const Path path{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)};
+  int proofs = 0;
+  const PolylineProof prove = [&](const Path&) {
+    ++proofs;
+    return PathCertificate{};
+  };
+  const BlendedTrajectory late = blend_corners(path, {}, prove, {.deadline = Deadline::after(0.0)});
+  EXPECT_FALSE(late.proven);
+  EXPECT_TRUE(late.expired);
+  EXPECT_EQ(proofs, 0) << "no proof is begun after the deadline";
+  const BlendedTrajectory in_time = blend_corners(path, {}, prove, {.deadline = Deadline::after(60.0)});
+  EXPECT_TRUE(in_time.proven);
+  EXPECT_FALSE(in_time.expired);
+  EXPECT_EQ(in_time.stops, 0);
+  EXPECT_GT(proofs, 0);
+}
+
+TEST(PathBlending, TheSamplePeriodSetsHowDenselyTheBlendsAreSampled) {
+  const Path path{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)};
+  const BlendedTrajectory coarse = blend_corners(path, {}, nullptr, {.sample_period = 0.1});
+  const BlendedTrajectory fine = blend_corners(path, {}, nullptr, {.sample_period = 0.01});
+  EXPECT_GT(fine.waypoints.size(), 5 * coarse.waypoints.size() / 2);
+  EXPECT_NEAR(fine.t.back(), coarse.t.back(), 1e-9) << "the same trajectory, sampled more densely";
+  for (const BlendedTrajectory* b : {&coarse, &fine}) {
+    const double period = b == &coarse ? 0.1 : 0.01;
+    for (std::size_t k = 1; k < b->t.size(); ++k) {
+      // Inside a window a chord spans at most the period; a constant-velocity chord may be longer.
+      const double dt = b->t[k] - b->t[k - 1];
+      if (dt <= period + 1e-9) continue;
+      const Eigen::VectorXd& a = b->waypoints[k - 1];
+      const Eigen::VectorXd& c = b->waypoints[k];
+      const bool on_first = std::abs(a.y()) < 1e-12 && std::abs(c.y()) < 1e-12;
+      const bool on_second = std::abs(a.x() - 1.0) < 1e-12 && std::abs(c.x() - 1.0) < 1e-12;
+      EXPECT_TRUE(on_first || on_second) << "a chord of " << dt << " s off the segments, period " << period;
+    }
+  }
+}
+
 TEST(PathBlending, BadLimitsAndEmptyPathsAreRefused) {
   const Path path{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)};
   EXPECT_THROW(blend_corners(path, {.max_velocity = 0.0}, nullptr), std::invalid_argument);

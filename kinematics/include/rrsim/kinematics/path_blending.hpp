@@ -30,6 +30,7 @@
 /// own proof holds for it. A corner whose blend fails is demoted as above and the samples made
 /// again.
 
+#include "rrsim/kinematics/deadline.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_timing.hpp"
 
@@ -44,6 +45,7 @@ namespace rrsim {
 struct BlendOptions {
   double sample_period = 0.02;  ///< seconds between samples within a blend or stop window
   int slower_tries = 2;         ///< halvings of a corner's speed before it becomes a stop
+  Deadline deadline{};          ///< checked before each blend's proof; on expiry the trajectory is not proven
 };
 
 /// A sampled trajectory: the path's new waypoints and their times.
@@ -54,6 +56,7 @@ struct BlendedTrajectory {
   int stops = 0;                           ///< of those, where the robot stops
   int slowed = 0;                          ///< of those passed at speed, how many at a reduced speed
   bool proven = true;                      ///< every blend passed its proof (else the samples are of no use)
+  bool expired = false;                    ///< not proven because the deadline passed first
   /// The blends' proofs together: valid when every blend's is, their least clearances, the
   /// configurations measured (the chords on the path's segments are not in it).
   MotionCheck proof;

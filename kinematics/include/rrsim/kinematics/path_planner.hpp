@@ -141,6 +141,9 @@ struct PathResult {
   int corners = 0;                        ///< inner waypoints as planned
   int stops = 0;                          ///< of those, where the robot stops (all of them when not blended)
   int slowed_corners = 0;                 ///< of those passed at speed, how many slower than the limits allow
+  /// Blending was asked for but the path stops at its waypoints: why (the time ran out, or some
+  /// blend could be neither proven nor made a stop); empty otherwise.
+  std::string blend_skipped;
   std::vector<PathEvent> events;          ///< in order of index
   double min_clearance = 0.0;             ///< over every checked sample, metres
   double mesh_clearance = 0.0;            ///< to the mesh obstacles themselves, over the same samples (+inf when none)
