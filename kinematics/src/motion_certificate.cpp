@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -125,28 +126,36 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
   auto segment = [&](int link) { return Segment{ws.points[static_cast<std::size_t>(link)], ws.points[static_cast<std::size_t>(link) + 1]}; };
   Eigen::VectorXd q(path.front().size());
   bool first = true;  // the very first configuration: every pair is measured there
+  // The pairs due within the segment, soonest first (a binary heap of their indices), and those
+  // due at the configuration being measured, in index order (the order of the first failure's report).
+  std::vector<std::uint32_t> pending, due_now;
+  const auto later = [&](std::uint32_t a, std::uint32_t b) { return pairs[a].due > pairs[b].due; };
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
     const Eigen::VectorXd& qa = path[k];
     const Eigen::VectorXd& qb = path[k + 1];
     set_rates(chain, qa, qb, pairs);
     // A pair's budget left from its last measurement is due at budget / rate on this segment.
-    double next_due = kInf;
-    for (Pair& p : pairs) {
+    pending.clear();
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      Pair& p = pairs[i];
       p.due = first ? 0.0 : (p.rate > 0.0 ? p.budget / p.rate : kInf);
-      next_due = std::min(next_due, p.due);
+      if (p.due < 1.0) pending.push_back(static_cast<std::uint32_t>(i));
     }
-    double t = 0.0;
-    while (next_due < 1.0) {
-      t = next_due;
-      next_due = kInf;
+    std::make_heap(pending.begin(), pending.end(), later);
+    while (!pending.empty()) {
+      const double t = pairs[pending.front()].due;
+      due_now.clear();
+      while (!pending.empty() && pairs[pending.front()].due <= t) {
+        std::pop_heap(pending.begin(), pending.end(), later);
+        due_now.push_back(pending.back());
+        pending.pop_back();
+      }
+      std::sort(due_now.begin(), due_now.end());
       q = qa + t * (qb - qa);
       forward_kinematics(chain, ws, q);
       if (!first) ++result.samples;
-      for (Pair& p : pairs) {
-        if (p.due > t) {
-          next_due = std::min(next_due, p.due);
-          continue;
-        }
+      for (const std::uint32_t i : due_now) {
+        Pair& p = pairs[i];
         double clearance = 0.0, bound = 0.0;
         if (p.second < 0) {
           clearance = signed_distance(segment(p.first), scene.obstacles[p.obstacle].shape).distance - chain.radius;
@@ -168,7 +177,10 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
         }
         p.budget = budget;
         p.due = p.rate > 0.0 ? t + budget / p.rate : kInf;
-        next_due = std::min(next_due, p.due);
+        if (p.due < 1.0) {
+          pending.push_back(i);
+          std::push_heap(pending.begin(), pending.end(), later);
+        }
       }
       first = false;
     }
