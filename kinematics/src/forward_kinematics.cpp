@@ -41,7 +41,16 @@ KinematicsWorkspace::KinematicsWorkspace(const Chain& chain)
       joint_axes(chain.dof(), Eigen::Vector3d::UnitZ()) {}
 
 void forward_kinematics(const Chain& chain, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  forward_kinematics_to(chain, ws, q, chain.dof());
+  ws.tool.linear() = ws.rotations.back();
+  ws.tool.translation() = ws.points.back();
+}
+
+void forward_kinematics_to(const Chain& chain, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, int last) {
   const int n = chain.dof();
+  if (last < 0 || last > n) {
+    throw std::invalid_argument("forward_kinematics_to: link " + std::to_string(last) + " is not one of L0..L" + std::to_string(n));
+  }
   if (q.size() != n) {
     throw std::invalid_argument("forward_kinematics: q has " + std::to_string(q.size()) + " values, chain has " +
                                 std::to_string(n) + " joints");
@@ -57,7 +66,7 @@ void forward_kinematics(const Chain& chain, KinematicsWorkspace& ws, const Eigen
   ws.points[0] = p;
   p += R.col(2) * chain.lengths[0];
   ws.points[1] = p;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < last; ++i) {
     const JointAxis axis = chain.axes[i];
     // The joint's own axis is the one column its rotation leaves unchanged.
     ws.joint_axes[i] = R.col(column(axis));
@@ -66,8 +75,6 @@ void forward_kinematics(const Chain& chain, KinematicsWorkspace& ws, const Eigen
     p += R.col(2) * chain.lengths[i + 1];
     ws.points[i + 2] = p;
   }
-  ws.tool.linear() = R;
-  ws.tool.translation() = p;
 }
 
 Segment link_segment(const KinematicsWorkspace& ws, int link) { return {ws.points[link], ws.points[link + 1]}; }

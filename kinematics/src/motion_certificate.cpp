@@ -151,8 +151,10 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
         pending.pop_back();
       }
       std::sort(due_now.begin(), due_now.end());
+      int last_link = 0;  // the frames up to the furthest link of the pairs due
+      for (const std::uint32_t i : due_now) last_link = std::max({last_link, pairs[i].first, pairs[i].second});
       q = qa + t * (qb - qa);
-      forward_kinematics(chain, ws, q);
+      forward_kinematics_to(chain, ws, q, last_link);
       if (!first) ++result.samples;
       for (const std::uint32_t i : due_now) {
         Pair& p = pairs[i];

@@ -105,6 +105,35 @@ TEST(ForwardKinematics, AgreesWithTheSpecFormulaOnRandomChains) {
   }
 }
 
+// forward_kinematics_to(last): the frames of L0..L`last` exactly as the whole FK gives them, the
+// rest of the workspace untouched; a link beyond the chain is refused.
+TEST(ForwardKinematics, UpToALinkComputesThoseFramesAlone) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Chain chain = random_chain(rng, 3 + trial);
+    const int n = chain.dof();
+    const Eigen::VectorXd q = random_q(rng, n);
+    KinematicsWorkspace whole(chain);
+    forward_kinematics(chain, whole, q);
+    const int last = trial % (n + 1);
+    KinematicsWorkspace part(chain);
+    const Eigen::Vector3d stale(7.0, 8.0, 9.0);
+    for (Eigen::Vector3d& p : part.points) p = stale;
+    forward_kinematics_to(chain, part, q, last);
+    for (int i = 0; i <= n + 1; ++i) {
+      if (i <= last + 1) {
+        EXPECT_EQ(part.points[i], whole.points[i]) << "trial " << trial << " point " << i;
+      } else {
+        EXPECT_EQ(part.points[i], stale) << "trial " << trial << " point " << i << " beyond L" << last;
+      }
+    }
+    for (int i = 0; i <= last; ++i) EXPECT_EQ(part.rotations[i], whole.rotations[i]) << "trial " << trial;
+    for (int i = 0; i < last; ++i) EXPECT_EQ(part.joint_axes[i], whole.joint_axes[i]) << "trial " << trial;
+    EXPECT_THROW(forward_kinematics_to(chain, part, q, n + 1), std::invalid_argument);
+    EXPECT_THROW(forward_kinematics_to(chain, part, q, -1), std::invalid_argument);
+  }
+}
+
 TEST(ForwardKinematics, LinksAreStraightAndOfTheirLengths) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 50; ++trial) {

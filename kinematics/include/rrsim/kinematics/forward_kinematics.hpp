@@ -29,6 +29,11 @@ struct KinematicsWorkspace {
 /// Throws std::invalid_argument when q or ws does not fit the chain.
 void forward_kinematics(const Chain& chain, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// The frames of links L0..L`last` alone (0 <= last <= n): points[0..last + 1], rotations[0..last],
+/// joint_axes[0..last - 1]; the rest of `ws` (the tool frame too) is left as it was. For a caller
+/// that needs only the links nearest the base.
+void forward_kinematics_to(const Chain& chain, KinematicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, int last);
+
 /// Link Li of the frames in `ws` (i = 0..n), from points[i] to points[i + 1].
 Segment link_segment(const KinematicsWorkspace& ws, int link);
 
