@@ -45,7 +45,7 @@ namespace rrsim {
 struct BlendOptions {
   double sample_period = 0.02;  ///< seconds between samples within a blend or stop window
   int slower_tries = 2;         ///< halvings of a corner's speed before it becomes a stop
-  Deadline deadline{};          ///< checked before each blend's proof; on expiry the trajectory is not proven
+  Deadline deadline{};          ///< checked before each blend's proof; on expiry the trajectory is not proven (plan_path() sets it to PathOptions::deadline)
 };
 
 /// A sampled trajectory: the path's new waypoints and their times.
