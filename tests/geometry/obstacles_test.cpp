@@ -83,24 +83,27 @@ TEST(MakeWall, DefaultUpIsWorldZOrWorldXForAHorizontalWall) {
 }
 
 TEST(MakeWall, RejectsBadInputNamingTheValue) {
-  const auto build = [](const Vec3& normal, const std::optional<Vec3>& up, double thickness,
-                        const Vec2& size) {
-    return [=] { make_wall(Vec3::Zero(), normal, up, thickness, size, {}); };
+  // `up`: the up hint, or null for none (not a std::optional<Vec3> argument: GCC 12 with ASan
+  // takes a std::nullopt temporary of it for maybe uninitialized).
+  const auto build = [](const Vec3& normal, const Vec3* up, double thickness, const Vec2& size) {
+    const std::optional<Vec3> hint = up ? std::optional<Vec3>(*up) : std::nullopt;
+    return [=] { make_wall(Vec3::Zero(), normal, hint, thickness, size, {}); };
   };
+  const Vec3 backwards(-2, 0, 0), zero = Vec3::Zero(), almost_normal(1, 0, 1e-6);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message_of(build(Vec3::Zero(), std::nullopt, 0.1, Vec2::Ones())).find("[0, 0, 0]"),
+  EXPECT_NE(message_of(build(Vec3::Zero(), nullptr, 0.1, Vec2::Ones())).find("[0, 0, 0]"),
             std::string::npos);
-  EXPECT_NE(message_of(build(Vec3(nan, 0, 1), std::nullopt, 0.1, Vec2::Ones())).find("nan"),
+  EXPECT_NE(message_of(build(Vec3(nan, 0, 1), nullptr, 0.1, Vec2::Ones())).find("nan"),
             std::string::npos);
-  EXPECT_NE(message_of(build(Vec3(1, 0, 0), Vec3(-2, 0, 0), 0.1, Vec2::Ones())).find("[-2, 0, 0]"),
+  EXPECT_NE(message_of(build(Vec3(1, 0, 0), &backwards, 0.1, Vec2::Ones())).find("[-2, 0, 0]"),
             std::string::npos);
-  EXPECT_NE(message_of(build(Vec3(1, 0, 0), Vec3::Zero(), 0.1, Vec2::Ones())).find("up"),
+  EXPECT_NE(message_of(build(Vec3(1, 0, 0), &zero, 0.1, Vec2::Ones())).find("up"),
             std::string::npos);
-  EXPECT_NE(message_of(build(Vec3(1, 0, 0), std::nullopt, -0.5, Vec2::Ones())).find("-0.5"),
+  EXPECT_NE(message_of(build(Vec3(1, 0, 0), nullptr, -0.5, Vec2::Ones())).find("-0.5"),
             std::string::npos);
-  EXPECT_NE(message_of(build(Vec3(1, 0, 0), std::nullopt, 0.1, Vec2(1, 0))).find("[1, 0]"),
+  EXPECT_NE(message_of(build(Vec3(1, 0, 0), nullptr, 0.1, Vec2(1, 0))).find("[1, 0]"),
             std::string::npos);
-  EXPECT_NO_THROW(build(Vec3(1, 0, 0), Vec3(1, 0, 1e-6), 0.0, Vec2::Ones())());
+  EXPECT_NO_THROW(build(Vec3(1, 0, 0), &almost_normal, 0.0, Vec2::Ones())());
 }
 
 TEST(MakeWall, KeepsTheGivenValues) {
