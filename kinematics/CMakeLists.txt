@@ -25,6 +25,9 @@ rrsim_add_layer(kinematics
     src/path_events.cpp
     src/path_goals.cpp
     src/path_planner.cpp
+    src/path_search.cpp
+    src/pull_back.cpp
+    src/body_tracking.cpp
     src/path_shortcut.cpp
     src/middle_configurations.cpp
     src/tree_connect.cpp
