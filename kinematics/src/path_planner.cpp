@@ -221,7 +221,8 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
 /// its way past joints entering thick walls), then also the whole body following its track
 /// (its old form; it passes where the openings alone leave the body free to jam), then those
 /// with the contact rows' gap halved, and the finer one with it quartered; then the openings
-/// weighted far above the track, the last of these letting the body lag further in them.
+/// weighted far above the track, the last of these letting the body lag further in them and
+/// sliding slower.
 std::vector<PathOptions> retry_options(const PathOptions& options) {
   std::vector<PathOptions> retries;
   if (options.method != PathMethod::pull_back || !options.retry) return retries;
@@ -254,11 +255,13 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   openings_only.opening_weight = 1000.0 * options.opening_weight;
   openings_only.contact_gap = options.contact_gap / 4.0;
   retries.push_back(openings_only);
-  // Last, the openings first with the body let lag twice as far behind its track there: a body
-  // that leaves its track a little more where the wall lies near the base can still be fed
-  // through (every step is still proven; the lag only decides when the slide counts as stuck).
+  // Last, the openings first with the body let lag twice as far behind its track there, sliding
+  // a ninth of the step: a body that leaves its track a little more where the wall lies near the
+  // base can still be fed through (every step is still proven; the lag only decides when the
+  // slide counts as stuck).
   PathOptions lagging = openings_first;
   lagging.max_lag = 2.0 * options.max_lag;
+  lagging.step = options.step / 9.0;
   retries.push_back(lagging);
   return retries;
 }

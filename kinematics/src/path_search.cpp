@@ -51,6 +51,9 @@ bool Planner::connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int 
 /// obstacles by the contact rows; appends the waypoints (target last) and returns whether it
 /// arrived, or gives up to connect() for the rest.
 bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, std::vector<Eigen::VectorXd>& out) {
+  // No body is followed, but the openings' terms of cost() still pull the body points that were
+  // in them towards `none`'s one point, the world origin: that draws the arm in as it straightens.
+  // Without them paper14's path is longer and closer (14.5 rad and 3.0 mm, against 13.9 and 3.6).
   const Polyline none{{Vec3::Zero()}, {0.0}};
   const std::vector<BodyPoint> no_body;
   Eigen::VectorXd q = from;

@@ -190,21 +190,24 @@ TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
   }
 }
 
-// Generated seed 809 (10 joints; L4 through a thick hole by the base, L7 through another): every
-// slide lets the body lag more than max_lag behind its track in the first wall, until the last
-// retry, the openings first with twice that lag allowed, feeds it through (the path is proven
-// as every other).
+// Generated seeds 809 (10 joints) and 711 (18): L4 through a thick hole by the base, a second
+// thick hole beyond. Every slide lets the body lag more than max_lag behind its track in the
+// first wall, until the last retry (the openings first, twice that lag allowed, a ninth of the
+// step) feeds it through; the path is proven as every other.
 TEST(PathPlanner, PullBackLetsTheBodyLagFurtherWhereNothingElsePasses) {
-  const Scene scene = generate_feasible_scene(809).scene;
-  PathOptions options;
-  options.fallback_to_waypoints = false;
-  PathOptions first_only = options;
-  first_only.retry = false;
-  const PathResult first = plan_path(scene, first_only);
-  EXPECT_EQ(first.status, PathStatus::stuck);
-  EXPECT_NE(first.failure.find("behind its own track in wall1"), std::string::npos) << first.failure;
-  const PathResult path = expect_valid_path(scene, options);
-  EXPECT_EQ(path.method, "pull-back");
+  for (const std::uint64_t seed : {809u, 711u}) {
+    SCOPED_TRACE("generated seed " + std::to_string(seed));
+    const Scene scene = generate_feasible_scene(seed).scene;
+    PathOptions options;
+    options.fallback_to_waypoints = false;
+    PathOptions first_only = options;
+    first_only.retry = false;
+    const PathResult first = plan_path(scene, first_only);
+    EXPECT_EQ(first.status, PathStatus::stuck);
+    EXPECT_NE(first.failure.find("behind its own track in wall1"), std::string::npos) << first.failure;
+    const PathResult path = expect_valid_path(scene, options);
+    EXPECT_EQ(path.method, "pull-back");
+  }
 }
 
 // Goals with room (PathOptions::extra_goal_clearances): on generated seeds 308 (a thin hole, a
