@@ -330,6 +330,7 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::vector<std::string> feed_checks;
   std::vector<double> ms, blend_ms;
   std::map<std::string, std::vector<int>> failures;
+  std::map<int, std::vector<int>> planned_by;  ///< PathResult::attempt -> the seeds it planned
   const auto section_started = Clock::now();
   std::vector<int> planned_seeds = opt.generated_seeds;
   for (int seed = 1; opt.generated_seeds.empty() && seed <= opt.generated; ++seed) planned_seeds.push_back(seed);
@@ -350,6 +351,7 @@ GeneratedNumbers run_generated(const Options& opt) {
       took_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
       if (result.status == rrsim::PathStatus::found) {
         ++numbers.success;
+        planned_by[result.attempt].push_back(seed);
         numbers.blended += result.planned_waypoints > 0 ? 1 : 0;
         numbers.corners += result.corners;
         numbers.stops += result.stops;
@@ -389,6 +391,14 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::printf("  time stamps of the planned ones: %d blended; the robot stops at %d of their %d corners and slows for "
               "%d; the blended trajectory takes a median %.2f ms\n",
               numbers.blended, numbers.stops, numbers.corners, numbers.slowed, median(blend_ms));
+  std::printf("  the attempt on its goal that planned each (PathResult::attempt):");
+  for (const auto& [attempt, seeds] : planned_by) {
+    std::string list;
+    for (std::size_t k = 0; attempt > 0 && k < seeds.size() && k < 12; ++k) list += (k ? "," : " [seeds ") + std::to_string(seeds[k]);
+    if (!list.empty()) list += seeds.size() > 12 ? ",...]" : "]";
+    std::printf(" %s %zu%s;", attempt == 0 ? "first" : ("#" + std::to_string(attempt)).c_str(), seeds.size(), list.c_str());
+  }
+  std::printf("\n");
   std::vector<std::pair<std::string, std::vector<int>>> grouped(failures.begin(), failures.end());
   std::sort(grouped.begin(), grouped.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
   for (const auto& [reason, seeds] : grouped) {

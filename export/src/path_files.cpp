@@ -31,6 +31,7 @@ std::string path_json(const Scene& scene, const PathResult& path) {
         {"tool_length", path.tool_length},
         {"duration", path.t.empty() ? 0.0 : path.t.back()},
         {"motion_samples", path.motion_samples},
+        {"attempt", path.attempt},
         {"goal_extra_clearance", path.goal_extra_clearance},
         {"shortened_from", path.shortened_from},
         {"planned_waypoints", path.planned_waypoints},

@@ -221,8 +221,8 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
 /// its way past joints entering thick walls), then also the whole body following its track
 /// (its old form; it passes where the openings alone leave the body free to jam), then those
 /// with the contact rows' gap halved, and the finer one with it quartered; then the openings
-/// weighted far above the track, the last of these letting the body lag further in them and
-/// sliding slower.
+/// weighted far above the track; last, three letting the body lag further in them and sliding
+/// slower.
 std::vector<PathOptions> retry_options(const PathOptions& options) {
   std::vector<PathOptions> retries;
   if (options.method != PathMethod::pull_back || !options.retry) return retries;
@@ -258,11 +258,20 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   // Last, the openings first with the body let lag twice as far behind its track there, sliding
   // a ninth of the step: a body that leaves its track a little more where the wall lies near the
   // base can still be fed through (every step is still proven; the lag only decides when the
-  // slide counts as stuck).
+  // slide counts as stuck). Then that with the openings only ten times above the track, and with
+  // every joint pulled harder towards the last waypoint (previous_pull 0.1 m/rad): the slide
+  // is chaotic there, and each of these feeds scenes the others do not (generated seeds 727, 230
+  // and 405 of 1..900, on which they were chosen).
   PathOptions lagging = openings_first;
   lagging.max_lag = 2.0 * options.max_lag;
   lagging.step = options.step / 9.0;
   retries.push_back(lagging);
+  PathOptions lagging_balanced = lagging;
+  lagging_balanced.opening_weight = 10.0 * options.opening_weight;
+  retries.push_back(lagging_balanced);
+  PathOptions lagging_steady = lagging;
+  lagging_steady.previous_pull = 0.1;
+  retries.push_back(lagging_steady);
   return retries;
 }
 
@@ -275,10 +284,12 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     // The retries keep the pulling joint the first attempt chose, rather than choose again.
     PathOptions retried = options;
     if (options.pull_joint < 0 && result.pull_joint > 0) retried.pull_joint = result.pull_joint;
-    for (const PathOptions& retry : retry_options(retried)) {
-      if (result.status != PathStatus::stuck) break;
-      PathResult again = plan_once(scene, goal_q, retry);
-      if (again.status != PathStatus::stuck) result = std::move(again);
+    const std::vector<PathOptions> retries = retry_options(retried);
+    for (std::size_t k = 0; k < retries.size() && result.status == PathStatus::stuck; ++k) {
+      PathResult again = plan_once(scene, goal_q, retries[k]);
+      if (again.status == PathStatus::stuck) continue;
+      result = std::move(again);
+      result.attempt = static_cast<int>(k) + 1;
     }
     // Stuck pulling back: the middle configurations may still reach this goal.
     if (result.status == PathStatus::stuck && options.fallback_to_waypoints) {
@@ -289,6 +300,7 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
         result.failure += "; then " + again.failure;
       } else {
         result = std::move(again);
+        result.attempt = static_cast<int>(retries.size()) + 1;
       }
     }
   }

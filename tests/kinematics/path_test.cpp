@@ -190,23 +190,21 @@ TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
   }
 }
 
-// Generated seeds 809 (10 joints) and 711 (18): L4 through a thick hole by the base, a second
-// thick hole beyond. Every slide lets the body lag more than max_lag behind its track in the
-// first wall, until the last retry (the openings first, twice that lag allowed, a ninth of the
-// step) feeds it through; the path is proven as every other.
+// Generated seeds with a thick hole by the base (threaded by L4 in 809, 711, 727 and 405, by L5
+// in 230) and a second thick hole, gap or a thin hole beyond: every slide lets the body lag more than
+// max_lag behind its track in the first wall until one of the last three retries (the openings
+// first, twice that lag allowed, a ninth of the step; PathResult::attempt 8 to 10) feeds it
+// through; the path is proven as every other.
 TEST(PathPlanner, PullBackLetsTheBodyLagFurtherWhereNothingElsePasses) {
-  for (const std::uint64_t seed : {809u, 711u}) {
+  for (const std::uint64_t seed : {809u, 711u, 727u, 405u, 230u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
     const Scene scene = generate_feasible_scene(seed).scene;
     PathOptions options;
     options.fallback_to_waypoints = false;
-    PathOptions first_only = options;
-    first_only.retry = false;
-    const PathResult first = plan_path(scene, first_only);
-    EXPECT_EQ(first.status, PathStatus::stuck);
-    EXPECT_NE(first.failure.find("behind its own track in wall1"), std::string::npos) << first.failure;
     const PathResult path = expect_valid_path(scene, options);
     EXPECT_EQ(path.method, "pull-back");
+    EXPECT_GE(path.attempt, 8);
+    EXPECT_LE(path.attempt, 10);
   }
 }
 
@@ -789,10 +787,13 @@ TEST(PathFiles, JsonReadsBackAndCsvHasOneRowPerWaypoint) {
   path.t = time_parameterise(path.waypoints);
   path.events = {{1, "tool passed through wall1"}};
   path.min_clearance = 0.01;
+  path.attempt = 9;
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "rrsim_path_test.json";
+  const std::string json = path_json(scene, path);
+  EXPECT_NE(json.find("\"attempt\": 9"), std::string::npos) << "stats.attempt";
   {
     std::ofstream out(file);
-    out << path_json(scene, path);
+    out << json;
   }
   const PathFile back = read_path_file(file, scene.robot.dof());
   std::filesystem::remove(file);

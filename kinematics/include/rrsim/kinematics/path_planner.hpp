@@ -97,7 +97,7 @@ struct PathOptions {
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
   int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
-  bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track
+  bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track, the body let lag further in them
   /// After planning, straight proven segments replace runs of waypoints where they keep at least
   /// the path's own least clearance (path_shortcut.hpp): fewer stops, a shorter path and duration,
   /// for the proofs it costs (paper14: 13 -> 49 ms); before the held orientation.
@@ -164,6 +164,10 @@ struct PathResult {
   int pull_joint_steps = 0;               ///< its steps: the waypoints just before the goal
   std::string pull_joint_stop;            ///< why it stopped pulling
   int shortened_from = 0;                 ///< waypoints before PathOptions::shorten dropped some (0: none dropped)
+  /// which attempt on its goal found the path: 0 the first; 1..R the pull-back's retries in their
+  /// order (PathOptions::retry; R = 10); R + 1 the middle configurations after them
+  /// (PathOptions::fallback_to_waypoints)
+  int attempt = 0;
   double goal_extra_clearance = 0.0;      ///< metres beyond the scene's margin the goal was solved with (PathOptions::extra_goal_clearances; 0: the scene's own)
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
 };
