@@ -100,6 +100,11 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
         << path.orientation_wrist_rate << " rad per metre the wrist moves (" << path.orientation_planned_wrist_rate
         << " as planned), " << path.orientation_wrist_step * 180.0 / M_PI << " deg over one segment\n";
   }
+  if (path.attempt > 0 && path.method == "pull-back") {
+    out << "  found by the pull-back's retry " << path.attempt << " (stats.attempt): the attempts before it were stuck\n";
+  } else if (path.attempt > 0) {
+    out << "  found by the middle configurations after every attempt of the pull-back was stuck\n";
+  }
   if (path.goal_extra_clearance > 0.0) {
     out << "  to the goal solved again keeping " << 1000.0 * path.goal_extra_clearance
         << " mm more clearance than the margin: no path came back from the scene's own goal solutions\n";

@@ -791,6 +791,7 @@ TEST(PathFiles, JsonReadsBackAndCsvHasOneRowPerWaypoint) {
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "rrsim_path_test.json";
   const std::string json = path_json(scene, path);
   EXPECT_NE(json.find("\"attempt\": 9"), std::string::npos) << "stats.attempt";
+  EXPECT_NE(path_summary(scene, path).find("found by the pull-back's retry 9"), std::string::npos);
   {
     std::ofstream out(file);
     out << json;
