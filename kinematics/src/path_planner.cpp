@@ -259,7 +259,7 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   // a ninth of the step: a body that leaves its track a little more where the wall lies near the
   // base can still be fed through (every step is still proven; the lag only decides when the
   // slide counts as stuck). Then that with the openings only ten times above the track, and with
-  // every joint pulled harder towards the last waypoint (previous_pull 0.1 m/rad): the slide
+  // every joint pulled harder towards the last waypoint (previous_pull at least 0.1 m/rad): the slide
   // is chaotic there, and each of these feeds scenes the others do not (generated seeds 727, 230
   // and 405 of 1..900, on which they were chosen).
   PathOptions lagging = openings_first;
@@ -270,7 +270,7 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   lagging_balanced.opening_weight = 10.0 * options.opening_weight;
   retries.push_back(lagging_balanced);
   PathOptions lagging_steady = lagging;
-  lagging_steady.previous_pull = 0.1;
+  lagging_steady.previous_pull = std::max(0.1, options.previous_pull);
   retries.push_back(lagging_steady);
   return retries;
 }

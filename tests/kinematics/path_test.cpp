@@ -176,7 +176,7 @@ TEST(PathPlanner, JointBeyondTheFirstWallDoesNotPull) {
 }
 
 // A wall near the base, threaded by L4, that J1..J4 alone cannot feed: the pull-back gets through
-// only when the openings outweigh the body's track (the retries' last attempts), so that the body
+// only when the openings outweigh the body's track (the retries from the sixth on), so that the body
 // beyond the wall bends aside. Seeds 74 (a thick hole) and 130 (a thin gap, two more walls).
 TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
   for (const std::uint64_t seed : {74u, 130u}) {
