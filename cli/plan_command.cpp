@@ -7,11 +7,13 @@
 #include "rrsim/export/atomic_file.hpp"
 #include "rrsim/export/path_files.hpp"
 #include "rrsim/export/render_path.hpp"
+#include "rrsim/export/render_scene.hpp"
 #include "rrsim/import/input_error.hpp"
 #include "rrsim/import/scene_loader.hpp"
 #include "rrsim/kinematics/feed_check.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <iostream>
@@ -78,6 +80,27 @@ void render_path(const Scene& scene, const PathResult& path, const std::filesyst
   std::cout << "wrote " << video.file.string() << " (" << video.codec << ", " << video.frames << " frames)\n";
 }
 
+/// `--render` where no path is found: stuck.png, the configuration where the pull-back stopped on
+/// the goal the message describes (PathResult::stuck_retraction), with why under it.
+void render_stuck(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
+  if (path.stuck_retraction.empty()) {
+    std::cerr << "rrsim plan: --render: nothing drawn (no pull-back stopped on the goal the message describes)\n";
+    return;
+  }
+  prepare_output_folder(dir, "--render");
+  ConfigurationNotes notes;
+  const std::size_t steps = path.stuck_retraction.size() - 1;
+  notes.source = "where the pull-back stopped, " + std::to_string(steps) + " proven step" + (steps == 1 ? "" : "s") +
+                 " back from the goal";
+  // The pull-back's own part of the message (the middle configurations' and the other goals' follow it).
+  notes.remarks.push_back(path.failure.substr(0, std::min(path.failure.find("; then "), path.failure.find(" (from the first"))));
+  const std::filesystem::path file = dir / "stuck.png";
+  write_png(file, render_scene_sheet(scene, path.stuck_retraction.back(), notes,
+                                     {View::front, View::top, View::side, View::oblique})
+                      .image);
+  std::cout << "wrote " << file.string() << "\n";
+}
+
 /// `--feed-check`: whether the joints before the first wall can feed the arm back through it, from
 /// the goals the planner tries (feed_check.hpp, its default 2-degree lattice).
 std::string first_wall_feed(const Scene& scene, const PathOptions& plan) {
@@ -134,6 +157,7 @@ int run_plan(const PlanOptions& options) {
     std::string why = path.failure;
     if (options.feed_check) why += "; feed check: " + first_wall_feed(scene, plan);
     std::cerr << "rrsim: " << scene.source.string() << ": no path: " << why << "\n";
+    if (!options.render.empty()) render_stuck(scene, path, options.render);
     return 1;
   }
   if (!options.json.empty()) write_output(options.json, path_json(scene, path));
@@ -156,7 +180,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->transform(CLI::CheckedTransformer(methods, CLI::ignore_case));
   plan->add_option("--json", options->json, "write rrsim-path/1 to this file");
   plan->add_option("--csv", options->csv, "write t,q1..qn (seconds, radians) to this file");
-  plan->add_option("--render", options->render, "write path_sheet.png and a video into this folder");
+  plan->add_option("--render", options->render,
+                   "write path_sheet.png and a video into this folder; where no path is found, stuck.png: the "
+                   "configuration where the pull-back stopped, with why");
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--pull-joint", options->pull_joint,

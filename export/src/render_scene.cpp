@@ -63,9 +63,12 @@ SceneSheet render_scene_sheet(const Scene& scene, const Eigen::VectorXd& q, cons
   y = render_detail::write_lines(canvas, sheet.labels, x, y, cw, "Configuration", 0.7, 2, style.ink) + 4;
   auto line = [&](const std::string& text) { y = render_detail::write_lines(canvas, sheet.labels, x, y, cw, text, 0.5, 1, style.ink) + 2; };
   line("robot: " + std::to_string(scene.robot.dof()) + " joints " + composition_string(scene.robot.axes));
-  line("method: " + (notes.method.empty() ? std::string("none (not solved)") : notes.method));
+  if (!notes.method.empty() || notes.remarks.empty()) {
+    line("method: " + (notes.method.empty() ? std::string("none (not solved)") : notes.method));
+  }
   if (notes.iterations) line("iterations: " + std::to_string(*notes.iterations));
   if (notes.solve_us) line("solve time: " + format_number("%.1f us", *notes.solve_us));
+  for (const std::string& remark : notes.remarks) line(remark);
   if (scene.goal) {
     line("position error: " + format_number("%.2e m", report.position_error));
     if (scene.goal->rotation) line("orientation error: " + format_number("%.2e rad", report.orientation_error));

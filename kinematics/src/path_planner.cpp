@@ -141,9 +141,11 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       } else {
         result.failure = "pull-back reached the first wall but found no connection to the start: " +
                          planner.last_problem();
+        result.stuck_retraction = std::move(retraction);
       }
     } else {
       result.failure = planner.stuck();
+      result.stuck_retraction = std::move(retraction);
     }
   } else {
     MiddleConfigurationOptions middle;
@@ -170,6 +172,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   if (planner.expired()) {
     result.status = PathStatus::expired;
     result.failure = "planning the path (" + planner.phase() + ")";
+    result.stuck_retraction.clear();
   } else if (found) {
     forward.front() = start;
     forward.back() = goal_q;

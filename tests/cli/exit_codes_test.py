@@ -45,18 +45,37 @@ def main():
         (["plan", paper14, "--sample-period", "0"], 2, "--sample-period"),
         (["plan", paper14, "--sample-period", "5"], 2, "--sample-period"),
     ]
+    stuck_dir = os.path.join(tmp, "stuck")
+    six_json = os.path.join(tmp, "six.json")
+
+    def stuck_drawn_and_no_path_written():
+        png = os.path.join(stuck_dir, "stuck.png")
+        if not os.path.isfile(png):
+            return "no " + png
+        with open(png, "rb") as f:
+            if f.read(8) != b"\x89PNG\r\n\x1a\n":
+                return png + " is not a PNG"
+        return "a path file was written: " + six_json if os.path.exists(six_json) else ""
+
     slow_cases = [
-        # No path on six; the feed check says its first wall is not what blocks it.
-        (["plan", six, "--feed-check"], 1, "feed check: thin_hole (threaded by L4 at the goal, 0.448 m from J1): on "
-         "a 2-degree lattice of J1..J5 the crossing reaches J6 (0.65 m): those joints can feed it"),
+        # No path on six; the feed check says its first wall is not what blocks it; --render draws
+        # where the pull-back stopped, and --json writes nothing.
+        (["plan", six, "--feed-check", "--render", stuck_dir, "--json", six_json], 1,
+         "feed check: thin_hole (threaded by L4 at the goal, 0.448 m from J1): on "
+         "a 2-degree lattice of J1..J5 the crossing reaches J6 (0.65 m): those joints can feed it",
+         stuck_drawn_and_no_path_written),
     ]
     if args.slow:
         cases = slow_cases
     failed = 0
-    for argv, status, needle in cases:
+    for argv, status, needle, *after in cases:
         run = subprocess.run([args.rrsim] + argv, capture_output=True, text=True)
         out = run.stdout + run.stderr
         ok = run.returncode == status and needle in out
+        problem = after[0]() if after else ""
+        if problem:
+            print("   " + problem)
+            ok = False
         if status == 2 and argv and argv[0] != "--help":
             ok = ok and len(run.stderr.strip().splitlines()) >= 1 and "Traceback" not in out
         if status == 2 and argv[:1] == ["check"] and len(argv) > 1:

@@ -104,6 +104,26 @@ TEST(RenderScene, NoTextOverlapsText) {
   }
 }
 
+// Remarks (rrsim plan --render's stuck.png: why the pull-back stopped there) wrap in the notes
+// column, lines of their own that overlap no other text; with remarks and no method the method
+// line is left out.
+TEST(RenderScene, RemarksWrapInTheNotesColumnAndOverlapNothing) {
+  const Scene scene = test_scene();
+  const std::vector<View> views{View::front, View::top, View::side, View::oblique};
+  const SceneSheet plain = render_scene_sheet(scene, *scene.start, {}, views);
+  ConfigurationNotes notes;
+  notes.remarks.push_back("pull-back stuck after 0.0341 m of retraction with the tool tip beyond thick_gap: the body "
+                          "lags 0.0202 m behind its own track in thin_hole, and this sentence goes on to need several lines");
+  const SceneSheet remarked = render_scene_sheet(scene, *scene.start, notes, views);
+  EXPECT_GE(remarked.labels.size(), plain.labels.size() + 2);  // one line fewer (method), three or more more
+  for (std::size_t i = 0; i < remarked.labels.size(); ++i) {
+    EXPECT_LE(remarked.labels[i].x1, remarked.image.width) << i;
+    for (std::size_t j = i + 1; j < remarked.labels.size(); ++j) {
+      EXPECT_FALSE(remarked.labels[i].overlaps(remarked.labels[j])) << i << " and " << j;
+    }
+  }
+}
+
 TEST(RenderScene, ParsesViewsAndRejectsUnknownOnes) {
   EXPECT_EQ(parse_views("top,front").size(), 2u);
   EXPECT_THROW(parse_views("front,back"), std::invalid_argument);

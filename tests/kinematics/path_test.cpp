@@ -231,6 +231,37 @@ TEST(PathPlanner, GoalSolvedAgainWithRoomWhereTheScenesOwnLeaveNone) {
   }
 }
 
+// Where the pull-back is stuck (six; its first goal, no retries, no middle configurations), the
+// result keeps the retraction it proved (rrsim plan --render draws its end, stuck.png): from the
+// goal solution by proven segments to a valid configuration that has come back from the goal. A
+// path found keeps none.
+TEST(PathPlanner, StuckPullBackKeepsTheRetractionItProved) {
+  PathOptions first_only;
+  first_only.retry = false;
+  first_only.fallback_to_waypoints = false;
+  first_only.extra_goal_clearances.clear();
+  const Scene scene = load_sample("six");
+  const PathResult stuck = plan_path(scene, first_only);
+  ASSERT_EQ(stuck.status, PathStatus::stuck);
+  EXPECT_EQ(stuck.failure.rfind("pull-back stuck after ", 0), 0u) << stuck.failure;
+  ASSERT_GE(stuck.stuck_retraction.size(), 2u);
+  KinematicsWorkspace ws(scene.robot);
+  const ValidityReport goal = check_configuration(scene, ws, stuck.stuck_retraction.front());
+  EXPECT_TRUE(goal.valid) << (goal.problems.empty() ? "" : goal.problems.front());
+  for (std::size_t k = 0; k + 1 < stuck.stuck_retraction.size(); ++k) {
+    const MotionCheck check = certify_motion(scene, ws, stuck.stuck_retraction[k], stuck.stuck_retraction[k + 1]);
+    EXPECT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
+  }
+  const ValidityReport where =
+      check_configuration(scene, ws, stuck.stuck_retraction.back(), {.require_goal = false, .require_passages = false});
+  EXPECT_TRUE(where.valid) << (where.problems.empty() ? "" : where.problems.front());
+  EXPECT_GT((tool_pose(scene.robot, stuck.stuck_retraction.back()).translation() - scene.goal->position).norm(), 0.01);
+
+  const PathResult found = plan_path(load_sample("paper14"), first_only);
+  ASSERT_EQ(found.status, PathStatus::found) << found.failure;
+  EXPECT_TRUE(found.stuck_retraction.empty());
+}
+
 /// Options planning the waypoints themselves, stopping at each (no blended trajectory).
 PathOptions stopping_options() {
   PathOptions options;

@@ -23,6 +23,9 @@ struct ConfigurationNotes {
   std::string method;                           ///< e.g. "semi-analytic"; empty: not solved
   std::optional<int> iterations;
   std::optional<double> solve_us;
+  /// Lines written under those, e.g. why a path stopped there; with remarks and no method the
+  /// sheet has no method line (the configuration is not meant as a solution).
+  std::vector<std::string> remarks;
 };
 
 /// One view of a sheet and where it is.

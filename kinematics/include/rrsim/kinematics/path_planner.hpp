@@ -170,6 +170,11 @@ struct PathResult {
   int attempt = 0;
   double goal_extra_clearance = 0.0;      ///< metres beyond the scene's margin the goal was solved with (PathOptions::extra_goal_clearances; 0: the scene's own)
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
+  /// When the pull-back failed the goal that `failure` describes (its first attempt, the one the
+  /// message is about): the retraction it proved from that goal, goal first, the last waypoint
+  /// where it got stuck (or, when it came back through every wall but found no connection to the
+  /// start, where that connection had to begin). Empty otherwise.
+  std::vector<Eigen::VectorXd> stuck_retraction;
 };
 
 /// A goal configuration that plan_path() tries.
