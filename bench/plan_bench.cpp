@@ -298,9 +298,10 @@ struct GeneratedNumbers {
   double p99_ms = 0.0;
 };
 
-/// A failure's reason with its numbers masked, so that alike failures group together.
+/// A failure's reason with its numbers masked, so that alike failures group together (without
+/// which goal it describes).
 std::string reason_key(const std::string& failure) {
-  std::string key = failure.substr(0, failure.find(" (from the first of"));
+  std::string key = failure.substr(0, failure.find(rrsim::kGoalsTried));
   static const std::regex number(R"([-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
   return std::regex_replace(key, number, "#");
 }

@@ -92,8 +92,8 @@ void render_stuck(const Scene& scene, const PathResult& path, const std::filesys
   const std::size_t steps = path.stuck_retraction.size() - 1;
   notes.source = "where the pull-back stopped, " + std::to_string(steps) + " proven step" + (steps == 1 ? "" : "s") +
                  " back from the goal";
-  // The pull-back's own part of the message (the middle configurations' and the other goals' follow it).
-  notes.remarks.push_back(path.failure.substr(0, std::min(path.failure.find("; then "), path.failure.find(" (from the first"))));
+  // The pull-back's own part of the message (the middle configurations' and the goals' follow it).
+  notes.remarks.push_back(path.failure.substr(0, std::min(path.failure.find("; then "), path.failure.find(kGoalsTried))));
   const std::filesystem::path file = dir / "stuck.png";
   write_png(file, render_scene_sheet(scene, path.stuck_retraction.back(), notes,
                                      {View::front, View::top, View::side, View::oblique})

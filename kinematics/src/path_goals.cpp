@@ -66,9 +66,9 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   result.method = to_string(options.method);
   // The goals of path_goals(), each level solved only where no goal before it is reached (a goal
   // that hugs an obstacle may leave the arm no room to come back). Where none is, the failure
-  // reported is the first goal's.
+  // reported is the goal's that the pull-back came back furthest from (else the first goal's).
   PathGoals goals;
-  std::size_t tried = 0;
+  std::size_t tried = 0, described = 0;
   bool stop = false;
   for (const double extra : goal_levels(options)) {
     if (stop) break;
@@ -86,19 +86,31 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
       PathResult attempt = plan_path(scene, goals.goals[tried].q, options);
       attempt.goal_extra_clearance = goals.goals[tried].extra_clearance;
       stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
-      if (tried == 0 || stop) result = std::move(attempt);
+      const bool further = attempt.status == PathStatus::stuck && result.status == PathStatus::stuck &&
+                           attempt.stuck_retraction_length > result.stuck_retraction_length;
+      if (tried == 0 || stop || further) {
+        result = std::move(attempt);
+        described = tried;
+      }
     }
   }
   if (result.status == PathStatus::stuck && goals.own > 0) {
     std::ostringstream why;
-    why << " (from the first of " << goals.own << " goal solution" << (goals.own > 1 ? "s" : "");
-    if (tried > goals.own) {
-      why << " and " << tried - goals.own << " more solved again keeping";
-      for (std::size_t k = 0; k < options.extra_goal_clearances.size(); ++k) {
-        why << (k == 0 ? " " : k + 1 == options.extra_goal_clearances.size() ? " or " : ", ")
-            << 1000.0 * options.extra_goal_clearances[k];
+    why << kGoalsTried;
+    if (tried == 1) {
+      why << "the scene's one goal solution";
+    } else {
+      why << "goal " << described + 1 << " of the " << tried << " tried";
+      if (options.method == PathMethod::pull_back) why << ", the one the pull-back came back furthest from";
+      why << ": the scene's " << goals.own << " goal solution" << (goals.own > 1 ? "s" : "");
+      if (tried > goals.own) {
+        why << " and " << tried - goals.own << " more solved again keeping";
+        for (std::size_t k = 0; k < options.extra_goal_clearances.size(); ++k) {
+          why << (k == 0 ? " " : k + 1 == options.extra_goal_clearances.size() ? " or " : ", ")
+              << 1000.0 * options.extra_goal_clearances[k];
+        }
+        why << " mm more clearance";
       }
-      why << " mm more clearance";
     }
     why << "; none connected)";
     result.failure += why.str();

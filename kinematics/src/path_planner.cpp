@@ -142,10 +142,12 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
         result.failure = "pull-back reached the first wall but found no connection to the start: " +
                          planner.last_problem();
         result.stuck_retraction = std::move(retraction);
+        result.stuck_retraction_length = planner.stuck_retraction();
       }
     } else {
       result.failure = planner.stuck();
       result.stuck_retraction = std::move(retraction);
+      result.stuck_retraction_length = planner.stuck_retraction();
     }
   } else {
     MiddleConfigurationOptions middle;
@@ -290,9 +292,15 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     const std::vector<PathOptions> retries = retry_options(retried);
     for (std::size_t k = 0; k < retries.size() && result.status == PathStatus::stuck; ++k) {
       PathResult again = plan_once(scene, goal_q, retries[k]);
-      if (again.status == PathStatus::stuck) continue;
+      // Stuck again: the failure reported is the attempt's that came back furthest.
+      if (again.status == PathStatus::stuck && again.stuck_retraction_length <= result.stuck_retraction_length) continue;
       result = std::move(again);
       result.attempt = static_cast<int>(k) + 1;
+    }
+    if (result.status == PathStatus::stuck && !retries.empty()) {
+      result.failure += " (the furthest of the pull-back's " + std::to_string(retries.size() + 1) +
+                        " attempts on this goal: " +
+                        (result.attempt == 0 ? std::string("the first") : "retry " + std::to_string(result.attempt)) + ")";
     }
     // Stuck pulling back: the middle configurations may still reach this goal.
     if (result.status == PathStatus::stuck && options.fallback_to_waypoints) {

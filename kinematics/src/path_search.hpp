@@ -142,6 +142,8 @@ class Planner {
   std::vector<Eigen::VectorXd> shortened(const std::vector<Eigen::VectorXd>& path);
 
   std::string stuck() const { return stuck_; }
+  /// Metres of retraction pull_back() proved before it stopped (all of it when it came through).
+  double stuck_retraction() const { return stuck_retraction_; }
   /// Metres of retraction the pulling joint drove, and why it stopped (pull_by_joint()).
   double pulled() const { return pulled_; }
   int pulling_joint() const { return pulling_joint_; }
@@ -258,6 +260,7 @@ class Planner {
   int held_joint_ = -1;            ///< 0-based joint that track() keeps where it is (-1: none)
   int pulling_joint_ = 0;          ///< 1-based joint that pulled (0: none)
   double pulled_ = 0.0;            ///< metres of retraction the pulling joint drove
+  double stuck_retraction_ = 0.0;  ///< of the last pull_back()
   int pulled_steps_ = 0;           ///< in that many steps
   bool expired_ = false;
 

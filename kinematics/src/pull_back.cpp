@@ -78,6 +78,7 @@ bool Planner::pull_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd
   Eigen::VectorXd q = goal;
   double d = 0.0, h = options_.step;
   if (options_.pull_joint != 0) pull_by_joint(reference, body, lock, start, total, q, d, out);
+  stuck_retraction_ = total;  // unless it gets stuck on the way
   while (d < total - 1e-12) {
     report("pulling back, " + std::to_string(static_cast<int>(100.0 * d / total)) + "%");
     if (out_of_time()) return false;
@@ -106,6 +107,7 @@ bool Planner::pull_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd
     h *= 0.5;
     if (h < options_.min_step) {
       stuck_ = describe_stuck(reference, d, q, check.problem);
+      stuck_retraction_ = d;
       return false;
     }
   }

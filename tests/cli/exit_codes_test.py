@@ -48,7 +48,11 @@ def main():
     stuck_dir = os.path.join(tmp, "stuck")
     six_json = os.path.join(tmp, "six.json")
 
-    def stuck_drawn_and_no_path_written():
+    def stuck_drawn_and_no_path_written(out):
+        # The message describes the goal and the attempt the pull-back came back furthest from.
+        for needle in ("the one the pull-back came back furthest from", "attempts on this goal: "):
+            if needle not in out:
+                return "the message does not say " + repr(needle)
         png = os.path.join(stuck_dir, "stuck.png")
         if not os.path.isfile(png):
             return "no " + png
@@ -72,7 +76,7 @@ def main():
         run = subprocess.run([args.rrsim] + argv, capture_output=True, text=True)
         out = run.stdout + run.stderr
         ok = run.returncode == status and needle in out
-        problem = after[0]() if after else ""
+        problem = after[0](out) if after else ""
         if problem:
             print("   " + problem)
             ok = False

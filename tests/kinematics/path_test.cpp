@@ -262,6 +262,42 @@ TEST(PathPlanner, StuckPullBackKeepsTheRetractionItProved) {
   EXPECT_TRUE(found.stuck_retraction.empty());
 }
 
+/// "pull-back stuck after X m of retraction ...": X.
+double stuck_after(const std::string& failure) {
+  const std::string lead = "pull-back stuck after ";
+  return failure.rfind(lead, 0) == 0 ? std::stod(failure.substr(lead.size())) : -1.0;
+}
+
+// With its retries, the pull-back stuck on a goal reports the attempt that came back furthest
+// (six's first goal: none of them gets out): its retraction is no shorter than the first
+// attempt's, the message names it and says how far, as the kept retraction does.
+TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
+  const Scene scene = load_sample("six");
+  IkOptions ik;
+  ik.all = true;
+  const IkResult goals = solve_ik(scene, ik);
+  ASSERT_FALSE(goals.solutions.empty()) << goals.failure;
+  PathOptions options;
+  options.fallback_to_waypoints = false;
+  PathOptions first_only = options;
+  first_only.retry = false;
+  const PathResult first = plan_path(scene, goals.solutions.front().q, first_only);
+  const PathResult furthest = plan_path(scene, goals.solutions.front().q, options);
+  ASSERT_EQ(first.status, PathStatus::stuck);
+  ASSERT_EQ(furthest.status, PathStatus::stuck);
+  EXPECT_GE(furthest.stuck_retraction_length, first.stuck_retraction_length);
+  EXPECT_GT(first.stuck_retraction_length, 0.0);
+  EXPECT_NEAR(stuck_after(first.failure), first.stuck_retraction_length, 1e-3 * first.stuck_retraction_length);
+  EXPECT_NEAR(stuck_after(furthest.failure), furthest.stuck_retraction_length, 1e-3 * furthest.stuck_retraction_length);
+  const std::string which = furthest.attempt == 0 ? "the first" : "retry " + std::to_string(furthest.attempt);
+  EXPECT_NE(furthest.failure.find("(the furthest of the pull-back's 11 attempts on this goal: " + which + ")"),
+            std::string::npos)
+      << furthest.failure;
+  EXPECT_EQ(first.failure.find("the furthest"), std::string::npos) << first.failure;
+  ASSERT_FALSE(furthest.stuck_retraction.empty());
+  EXPECT_EQ(furthest.stuck_retraction.front(), goals.solutions.front().q);
+}
+
 /// Options planning the waypoints themselves, stopping at each (no blended trajectory).
 PathOptions stopping_options() {
   PathOptions options;

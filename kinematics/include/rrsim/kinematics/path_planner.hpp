@@ -166,16 +166,22 @@ struct PathResult {
   int shortened_from = 0;                 ///< waypoints before PathOptions::shorten dropped some (0: none dropped)
   /// which attempt on its goal found the path: 0 the first; 1..R the pull-back's retries in their
   /// order (PathOptions::retry; R = 10); R + 1 the middle configurations after them
-  /// (PathOptions::fallback_to_waypoints)
+  /// (PathOptions::fallback_to_waypoints). When none did: the pull-back's attempt that `failure`
+  /// describes, the one that came back furthest (0..R).
   int attempt = 0;
   double goal_extra_clearance = 0.0;      ///< metres beyond the scene's margin the goal was solved with (PathOptions::extra_goal_clearances; 0: the scene's own)
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
-  /// When the pull-back failed the goal that `failure` describes (its first attempt, the one the
-  /// message is about): the retraction it proved from that goal, goal first, the last waypoint
-  /// where it got stuck (or, when it came back through every wall but found no connection to the
-  /// start, where that connection had to begin). Empty otherwise.
+  /// When the pull-back failed on the goal that `failure` describes (of the goals tried and their
+  /// attempts, the one it came back furthest from, `attempt`): the retraction it proved from that
+  /// goal, goal first, the last waypoint where it got stuck (or, when it came back through every
+  /// wall but found no connection to the start, where that connection had to begin). Empty otherwise.
   std::vector<Eigen::VectorXd> stuck_retraction;
+  double stuck_retraction_length = 0.0;  ///< metres of retraction along the body it proved there
 };
+
+/// How the failure of plan_path(scene, options) begins to say which of the goals it tried it
+/// describes (the text after it names them).
+inline constexpr const char* kGoalsTried = " (from ";
 
 /// A goal configuration that plan_path() tries.
 struct PathGoal {
