@@ -80,20 +80,27 @@ void render_path(const Scene& scene, const PathResult& path, const std::filesyst
   std::cout << "wrote " << video.file.string() << " (" << video.codec << ", " << video.frames << " frames)\n";
 }
 
-/// `--render` where no path is found: stuck.png, the configuration where the pull-back stopped on
-/// the goal the message describes (PathResult::stuck_retraction), with why under it.
+/// `--render` where no path is found: stuck.png, the configuration where the method stopped on the
+/// goal the message describes (PathResult::stuck_retraction), with why under it.
 void render_stuck(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
   if (path.stuck_retraction.empty()) {
-    std::cerr << "rrsim plan: --render: nothing drawn (no pull-back stopped on the goal the message describes)\n";
+    std::cerr << "rrsim plan: --render: nothing drawn (no way back from a goal to show)\n";
     return;
   }
   prepare_output_folder(dir, "--render");
   ConfigurationNotes notes;
   const std::size_t steps = path.stuck_retraction.size() - 1;
-  notes.source = "where the pull-back stopped, " + std::to_string(steps) + " proven step" + (steps == 1 ? "" : "s") +
+  const bool pull_back = path.method == "pull-back";
+  notes.source = std::string("where the ") + (pull_back ? "pull-back" : "middle configurations") + " stopped, " +
+                 std::to_string(steps) + (pull_back ? " proven" : " checked") + " step" + (steps == 1 ? "" : "s") +
                  " back from the goal";
-  // The pull-back's own part of the message (the middle configurations' and the goals' follow it).
-  notes.remarks.push_back(path.failure.substr(0, std::min(path.failure.find("; then "), path.failure.find(kGoalsTried))));
+  // The method's own part of the message: the pull-back's (the middle configurations' and the
+  // goals' follow it), or the middle configurations' way back from the goal.
+  const std::string& failure = path.failure;
+  const std::size_t back = failure.find("back from the goal: ");
+  notes.remarks.push_back(pull_back || back == std::string::npos
+                              ? failure.substr(0, std::min(failure.find("; then "), failure.find(kGoalsTried)))
+                              : failure.substr(back, failure.find("; ", back) - back));
   const std::filesystem::path file = dir / "stuck.png";
   write_png(file, render_scene_sheet(scene, path.stuck_retraction.back(), notes,
                                      {View::front, View::top, View::side, View::oblique})

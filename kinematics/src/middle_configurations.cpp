@@ -498,6 +498,13 @@ MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eig
     found = false;
     result.failure = "time budget exhausted while planning middle configurations";
   } else if (!found) {
+    result.back_from_goal.push_back(goal_q);
+    for (std::size_t k = K; k-- > first;) {
+      // tail[k] runs from after G_k to G_(k+1): back from G_(k+1) it is reversed, then G_k.
+      for (std::size_t i = tail[k].size() - 1; i-- > 0;) result.back_from_goal.push_back(tail[k][i]);
+      result.back_from_goal.push_back(G[k]);
+    }
+    result.back_from_goal_length = s[K] - s[first];
     result.failure = "from the start: " + forward_failure + "; back from the goal: " +
                      (backward_failure.empty() ? "reached the start's side" : backward_failure) +
                      (seam_failure.empty() ? std::string() : "; no seam between them: " + seam_failure) +

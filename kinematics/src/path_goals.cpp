@@ -101,7 +101,8 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
       why << "the scene's one goal solution";
     } else {
       why << "goal " << described + 1 << " of the " << tried << " tried";
-      if (options.method == PathMethod::pull_back) why << ", the one the pull-back came back furthest from";
+      why << ", the one the " << (options.method == PathMethod::pull_back ? "pull-back" : "middle configurations")
+          << " came back furthest from";
       why << ": the scene's " << goals.own << " goal solution" << (goals.own > 1 ? "s" : "");
       if (tried > goals.own) {
         why << " and " << tried - goals.own << " more solved again keeping";

@@ -163,6 +163,8 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.failure = "planning the path (" + m.failure + ")";
     } else {
       result.failure = "no middle configurations connect the start to the goal: " + m.failure;
+      result.stuck_retraction = std::move(m.back_from_goal);
+      result.stuck_retraction_length = m.back_from_goal_length;
     }
   }
   if (options.method == PathMethod::pull_back && options.pull_joint != 0) {

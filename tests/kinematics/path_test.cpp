@@ -7,6 +7,7 @@
 #include "rrsim/import/scene_loader.hpp"
 #include "rrsim/kinematics/forward_kinematics.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/middle_configurations.hpp"
 #include "rrsim/kinematics/motion_certificate.hpp"
 #include "rrsim/kinematics/path_planner.hpp"
 #include "rrsim/kinematics/path_shortcut.hpp"
@@ -296,6 +297,27 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   EXPECT_EQ(first.failure.find("the furthest"), std::string::npos) << first.failure;
   ASSERT_FALSE(furthest.stuck_retraction.empty());
   EXPECT_EQ(furthest.stuck_retraction.front(), goals.solutions.front().q);
+
+  // The middle configurations keep their way back from the goal too: checked segments (1 mm
+  // samples, as they check them) from the goal to where they stopped, the tool some way back.
+  PathOptions middle;
+  middle.method = PathMethod::waypoints;
+  const PathResult back = plan_path(scene, goals.solutions.front().q, middle);
+  ASSERT_EQ(back.status, PathStatus::stuck);
+  ASSERT_GE(back.stuck_retraction.size(), 2u) << back.failure;
+  EXPECT_EQ(back.stuck_retraction.front(), goals.solutions.front().q);
+  EXPECT_GT(back.stuck_retraction_length, 0.0);
+  KinematicsWorkspace ws(scene.robot);
+  for (std::size_t k = 0; k + 1 < back.stuck_retraction.size(); ++k) {
+    const MotionCheck check = check_motion(scene, ws, back.stuck_retraction[k], back.stuck_retraction[k + 1]);
+    EXPECT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
+  }
+  const double tool_back =
+      (tool_pose(scene.robot, back.stuck_retraction.back()).translation() - scene.goal->position).norm();
+  EXPECT_GT(tool_back, 0.01);
+  // The route is no shorter than the straight way; a middle configuration keeps the tool within
+  // the IK tolerance of its route point.
+  EXPECT_LE(tool_back, back.stuck_retraction_length + MiddleConfigurationOptions{}.ik_tolerance);
 }
 
 /// Options planning the waypoints themselves, stopping at each (no blended trajectory).

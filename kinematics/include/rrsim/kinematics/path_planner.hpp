@@ -171,12 +171,16 @@ struct PathResult {
   int attempt = 0;
   double goal_extra_clearance = 0.0;      ///< metres beyond the scene's margin the goal was solved with (PathOptions::extra_goal_clearances; 0: the scene's own)
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
-  /// When the pull-back failed on the goal that `failure` describes (of the goals tried and their
-  /// attempts, the one it came back furthest from, `attempt`): the retraction it proved from that
-  /// goal, goal first, the last waypoint where it got stuck (or, when it came back through every
-  /// wall but found no connection to the start, where that connection had to begin). Empty otherwise.
+  /// When no path was found, on the goal that `failure` describes (of the goals tried and their
+  /// attempts, the one the method came back furthest from; `attempt`): the way back from that goal,
+  /// goal first, up to where it got stuck. The pull-back's: the retraction it proved (its last
+  /// waypoint where a step failed, or, when it came back through every wall but found no
+  /// connection to the start, where that connection had to begin); with method waypoints, the
+  /// middle configurations' chain back from the goal (MiddleConfigurationPath::back_from_goal).
+  /// Empty when there is none (found, expired, no goal).
   std::vector<Eigen::VectorXd> stuck_retraction;
-  double stuck_retraction_length = 0.0;  ///< metres of retraction along the body it proved there
+  /// Metres that way covers: of retraction along the body (pull-back), of the tool's route (waypoints).
+  double stuck_retraction_length = 0.0;
 };
 
 /// How the failure of plan_path(scene, options) begins to say which of the goals it tried it
