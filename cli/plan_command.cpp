@@ -189,7 +189,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--csv", options->csv, "write t,q1..qn (seconds, radians) to this file");
   plan->add_option("--render", options->render,
                    "write path_sheet.png and a video into this folder; where no path is found, stuck.png: the "
-                   "configuration where the pull-back stopped, with why");
+                   "configuration where the pull-back (or the middle configurations) stopped on the goal the "
+                   "message describes, with why");
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--pull-joint", options->pull_joint,

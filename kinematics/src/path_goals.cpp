@@ -66,7 +66,7 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   result.method = to_string(options.method);
   // The goals of path_goals(), each level solved only where no goal before it is reached (a goal
   // that hugs an obstacle may leave the arm no room to come back). Where none is, the failure
-  // reported is the goal's that the pull-back came back furthest from (else the first goal's).
+  // reported is the goal's that the method came back furthest from (PathResult::stuck_retraction).
   PathGoals goals;
   std::size_t tried = 0, described = 0;
   bool stop = false;
