@@ -13,7 +13,6 @@
 #include "rrsim/kinematics/feed_check.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <iostream>
@@ -94,13 +93,7 @@ void render_stuck(const Scene& scene, const PathResult& path, const std::filesys
   notes.source = std::string("where the ") + (pull_back ? "pull-back" : "middle configurations") + " stopped, " +
                  std::to_string(steps) + (pull_back ? " proven" : " checked") + " step" + (steps == 1 ? "" : "s") +
                  " back from the goal";
-  // The method's own part of the message: the pull-back's (the middle configurations' and the
-  // goals' follow it), or the middle configurations' way back from the goal.
-  const std::string& failure = path.failure;
-  const std::size_t back = failure.find("back from the goal: ");
-  notes.remarks.push_back(pull_back || back == std::string::npos
-                              ? failure.substr(0, std::min(failure.find("; then "), failure.find(kGoalsTried)))
-                              : failure.substr(back, failure.find("; ", back) - back));
+  notes.remarks.push_back(path.stuck_reason);
   const std::filesystem::path file = dir / "stuck.png";
   write_png(file, render_scene_sheet(scene, path.stuck_retraction.back(), notes,
                                      {View::front, View::top, View::side, View::oblique})

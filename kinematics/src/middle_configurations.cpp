@@ -505,8 +505,8 @@ MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eig
       result.back_from_goal.push_back(G[k]);
     }
     result.back_from_goal_length = s[K] - s[first];
-    result.failure = "from the start: " + forward_failure + "; back from the goal: " +
-                     (backward_failure.empty() ? "reached the start's side" : backward_failure) +
+    result.back_from_goal_stop = backward_failure.empty() ? "reached the start's side" : backward_failure;
+    result.failure = "from the start: " + forward_failure + "; back from the goal: " + result.back_from_goal_stop +
                      (seam_failure.empty() ? std::string() : "; no seam between them: " + seam_failure) +
                      (tree_failure.empty() ? std::string() : "; from the start to the arm come back: " + tree_failure);
   }

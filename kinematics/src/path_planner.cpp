@@ -143,11 +143,13 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
                          planner.last_problem();
         result.stuck_retraction = std::move(retraction);
         result.stuck_retraction_length = planner.stuck_retraction();
+        result.stuck_reason = result.failure;
       }
     } else {
       result.failure = planner.stuck();
       result.stuck_retraction = std::move(retraction);
       result.stuck_retraction_length = planner.stuck_retraction();
+      result.stuck_reason = result.failure;
     }
   } else {
     MiddleConfigurationOptions middle;
@@ -165,6 +167,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.failure = "no middle configurations connect the start to the goal: " + m.failure;
       result.stuck_retraction = std::move(m.back_from_goal);
       result.stuck_retraction_length = m.back_from_goal_length;
+      result.stuck_reason = "back from the goal: " + m.back_from_goal_stop;
     }
   }
   if (options.method == PathMethod::pull_back && options.pull_joint != 0) {
@@ -177,6 +180,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     result.status = PathStatus::expired;
     result.failure = "planning the path (" + planner.phase() + ")";
     result.stuck_retraction.clear();
+    result.stuck_reason.clear();
   } else if (found) {
     forward.front() = start;
     forward.back() = goal_q;
@@ -300,9 +304,11 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       result.attempt = static_cast<int>(k) + 1;
     }
     if (result.status == PathStatus::stuck && !retries.empty()) {
-      result.failure += " (the furthest of the pull-back's " + std::to_string(retries.size() + 1) +
-                        " attempts on this goal: " +
-                        (result.attempt == 0 ? std::string("the first") : "retry " + std::to_string(result.attempt)) + ")";
+      const std::string which = " (the furthest of the pull-back's " + std::to_string(retries.size() + 1) +
+                                " attempts on this goal: " +
+                                (result.attempt == 0 ? std::string("the first") : "retry " + std::to_string(result.attempt)) + ")";
+      result.failure += which;
+      result.stuck_reason += which;
     }
     // Stuck pulling back: the middle configurations may still reach this goal.
     if (result.status == PathStatus::stuck && options.fallback_to_waypoints) {

@@ -245,6 +245,7 @@ TEST(PathPlanner, StuckPullBackKeepsTheRetractionItProved) {
   const PathResult stuck = plan_path(scene, first_only);
   ASSERT_EQ(stuck.status, PathStatus::stuck);
   EXPECT_EQ(stuck.failure.rfind("pull-back stuck after ", 0), 0u) << stuck.failure;
+  EXPECT_EQ(stuck.failure.rfind(stuck.stuck_reason, 0), 0u) << stuck.stuck_reason;  // the failure's own start
   ASSERT_GE(stuck.stuck_retraction.size(), 2u);
   KinematicsWorkspace ws(scene.robot);
   const ValidityReport goal = check_configuration(scene, ws, stuck.stuck_retraction.front());
@@ -295,6 +296,8 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
             std::string::npos)
       << furthest.failure;
   EXPECT_EQ(first.failure.find("the furthest"), std::string::npos) << first.failure;
+  EXPECT_EQ(furthest.failure.rfind(furthest.stuck_reason, 0), 0u) << furthest.stuck_reason;
+  EXPECT_NE(furthest.stuck_reason.find("the furthest of the pull-back's 11 attempts"), std::string::npos);
   ASSERT_FALSE(furthest.stuck_retraction.empty());
   EXPECT_EQ(furthest.stuck_retraction.front(), goals.solutions.front().q);
 
@@ -307,6 +310,8 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   ASSERT_GE(back.stuck_retraction.size(), 2u) << back.failure;
   EXPECT_EQ(back.stuck_retraction.front(), goals.solutions.front().q);
   EXPECT_GT(back.stuck_retraction_length, 0.0);
+  EXPECT_EQ(back.stuck_reason.rfind("back from the goal: ", 0), 0u) << back.stuck_reason;
+  EXPECT_NE(back.failure.find(back.stuck_reason), std::string::npos) << back.failure;
   KinematicsWorkspace ws(scene.robot);
   for (std::size_t k = 0; k + 1 < back.stuck_retraction.size(); ++k) {
     const MotionCheck check = check_motion(scene, ws, back.stuck_retraction[k], back.stuck_retraction[k + 1]);

@@ -67,10 +67,11 @@ struct MiddleConfigurationPath {
   std::vector<Eigen::VectorXd> waypoints;  ///< radians: scene.start first, goal_q last (when found)
   std::string failure;                     ///< one line when not found: where it got stuck
   /// When not found: the checked chain back from the goal, goal_q first, to the earliest middle
-  /// configuration it reached (only goal_q when it reached none), and the metres of the tool's
-  /// route that chain covers.
+  /// configuration it reached (only goal_q when it reached none), the metres of the tool's route
+  /// that chain covers, and why it went no further (the part of `failure` after "back from the goal: ").
   std::vector<Eigen::VectorXd> back_from_goal;
   double back_from_goal_length = 0.0;
+  std::string back_from_goal_stop;
   int solves = 0;                          ///< Newton solves run
   int segment_checks = 0;                  ///< check_motion() calls
 };

@@ -181,6 +181,9 @@ struct PathResult {
   std::vector<Eigen::VectorXd> stuck_retraction;
   /// Metres that way covers: of retraction along the body (pull-back), of the tool's route (waypoints).
   double stuck_retraction_length = 0.0;
+  /// Why that way went no further: the pull-back's part of `failure` (with which of its attempts
+  /// it was), or the middle configurations' way back from the goal ("back from the goal: ...").
+  std::string stuck_reason;
 };
 
 /// How the failure of plan_path(scene, options) begins to say which of the goals it tried it
