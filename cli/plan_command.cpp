@@ -12,6 +12,8 @@
 #include "rrsim/import/scene_loader.hpp"
 #include "rrsim/kinematics/feed_check.hpp"
 #include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/path_events.hpp"
+#include "rrsim/kinematics/path_timing.hpp"
 
 #include <charconv>
 #include <filesystem>
@@ -80,7 +82,8 @@ void render_path(const Scene& scene, const PathResult& path, const std::filesyst
 }
 
 /// `--render` where no path is found: stuck.png, the configuration where the method stopped on the
-/// goal the message describes (PathResult::stuck_retraction), with why under it.
+/// goal the message describes (PathResult::stuck_retraction), with why under it; and
+/// stuck_sheet.png, the way back from that goal to there as a sequence with its events.
 void render_stuck(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
   if (path.stuck_retraction.empty()) {
     std::cerr << "rrsim plan: --render: nothing drawn (no way back from a goal to show)\n";
@@ -99,6 +102,17 @@ void render_stuck(const Scene& scene, const PathResult& path, const std::filesys
                                      {View::front, View::top, View::side, View::oblique})
                       .image);
   std::cout << "wrote " << file.string() << "\n";
+  if (path.stuck_retraction.size() < 2) return;
+  PathPicture way;
+  way.q = path.stuck_retraction;
+  way.t = time_parameterise(way.q, scene.solver.timing);
+  for (const PathEvent& e : path_events(scene, way.q)) way.events.push_back({e.index, e.text});
+  way.first_caption = "goal";
+  way.last_caption = "where it stopped";
+  way.name = "the way back from the goal";
+  const std::filesystem::path sequence = dir / "stuck_sheet.png";
+  write_png(sequence, render_path_sheet(scene, way, View::oblique).image);
+  std::cout << "wrote " << sequence.string() << "\n";
 }
 
 /// `--feed-check`: whether the joints before the first wall can feed the arm back through it, from
@@ -183,7 +197,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--render", options->render,
                    "write path_sheet.png and a video into this folder; where no path is found, stuck.png: the "
                    "configuration where the pull-back (or the middle configurations) stopped on the goal the "
-                   "message describes, with why");
+                   "message describes, with why, and stuck_sheet.png: the way back from that goal to there");
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--pull-joint", options->pull_joint,

@@ -45,11 +45,11 @@ std::string tag(std::size_t k) {
   return k < 26 ? "(" + std::string(1, static_cast<char>('a' + k)) + ")" : "(" + std::to_string(k + 1) + ")";
 }
 
-// Captions in order: the start, every event, the goal.
+// Captions in order: the start, every event, the goal (or as the picture names its ends).
 std::vector<std::pair<std::size_t, std::string>> sheet_frames(const PathPicture& path) {
-  std::vector<std::pair<std::size_t, std::string>> frames{{0, "start"}};
+  std::vector<std::pair<std::size_t, std::string>> frames{{0, path.first_caption}};
   for (const PathPicture::Event& e : path.events) frames.emplace_back(e.index, e.text);
-  frames.emplace_back(path.q.size() - 1, "goal");
+  frames.emplace_back(path.q.size() - 1, path.last_caption);
   for (std::size_t k = 0; k < frames.size(); ++k) frames[k].second = tag(k) + " " + frames[k].second;
   return frames;
 }
@@ -122,7 +122,7 @@ PathSheet render_path_sheet(const Scene& scene, const PathPicture& path, View vi
                                       parts);
     sheet.frames.push_back({frames[k].first, caption, rect});
   }
-  const std::string heading = scene.name + ": path in " + std::to_string(n) + " frames, " + view_caption(view) +
+  const std::string heading = scene.name + ": " + path.name + " in " + std::to_string(n) + " frames, " + view_caption(view) +
                               " (" + std::to_string(path.q.size()) + " waypoints)";
   draw_text(canvas, heading, text_box_at(gap, 14, heading, 0.9, 2), 0.9, 2, style.ink);
   sheet.image = render_detail::to_image(canvas);

@@ -53,12 +53,13 @@ def main():
         for needle in ("the one the pull-back came back furthest from", "attempts on this goal: "):
             if needle not in out:
                 return "the message does not say " + repr(needle)
-        png = os.path.join(stuck_dir, "stuck.png")
-        if not os.path.isfile(png):
-            return "no " + png
-        with open(png, "rb") as f:
-            if f.read(8) != b"\x89PNG\r\n\x1a\n":
-                return png + " is not a PNG"
+        for name in ("stuck.png", "stuck_sheet.png"):
+            png = os.path.join(stuck_dir, name)
+            if not os.path.isfile(png):
+                return "no " + png
+            with open(png, "rb") as f:
+                if f.read(8) != b"\x89PNG\r\n\x1a\n":
+                    return png + " is not a PNG"
         return "a path file was written: " + six_json if os.path.exists(six_json) else ""
 
     slow_cases = [

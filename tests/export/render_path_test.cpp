@@ -57,6 +57,21 @@ TEST(RenderPath, EveryEventHasItsFrame) {
   }
 }
 
+// A picture that names its ends otherwise (rrsim plan's stuck_sheet.png: the way back from the
+// goal to where it stopped) has its first and last frames so captioned.
+TEST(RenderPath, EndsAreCaptionedAsThePictureNamesThem) {
+  const Scene scene = load_scene(sample("paper14.yaml"));
+  PathPicture way = test_path(scene);
+  way.first_caption = "goal";
+  way.last_caption = "where it stopped";
+  way.name = "the way back from the goal";
+  const PathSheet sheet = render_path_sheet(scene, way, View::oblique);
+  ASSERT_EQ(sheet.frames.size(), way.events.size() + 2);
+  EXPECT_EQ(sheet.frames.front().caption, "(a) goal");
+  EXPECT_EQ(sheet.frames[1].caption, "(b) " + way.events.front().text);
+  EXPECT_EQ(sheet.frames.back().caption, "(e) where it stopped");
+}
+
 TEST(RenderPath, RejectsABadPath) {
   const Scene scene = load_scene(sample("paper14.yaml"));
   PathPicture path = test_path(scene);

@@ -24,6 +24,9 @@ struct PathPicture {
     std::string text;                    ///< "J10 passed through wall2"
   };
   std::vector<Event> events;
+  /// What the pictures call it: the first and the last frame, and the whole in the sheet's heading
+  /// ("six: path in 9 frames, ...").
+  std::string first_caption = "start", last_caption = "goal", name = "path";
 };
 
 /// One frame of the sheet.
