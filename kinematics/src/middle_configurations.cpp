@@ -500,8 +500,8 @@ MiddleConfigurationPath plan_middle_configurations(const Scene& scene, const Eig
   } else if (!found) {
     result.back_from_goal.push_back(goal_q);
     for (std::size_t k = K; k-- > first;) {
-      // tail[k] runs from after G_k to G_(k+1): back from G_(k+1) it is reversed, then G_k.
-      for (std::size_t i = tail[k].size() - 1; i-- > 0;) result.back_from_goal.push_back(tail[k][i]);
+      // tail[k] runs from after G_k to G_(k+1) (held already): back from there it is reversed, then G_k.
+      for (std::size_t i = tail[k].size(); i > 1; --i) result.back_from_goal.push_back(tail[k][i - 2]);
       result.back_from_goal.push_back(G[k]);
     }
     result.back_from_goal_length = s[K] - s[first];
