@@ -329,7 +329,7 @@ FeedLine check_feed(int seed, const rrsim::Scene& scene) {
 GeneratedNumbers run_generated(const Options& opt) {
   GeneratedNumbers numbers;
   std::vector<std::string> feed_checks;
-  std::vector<double> ms, blend_ms;
+  std::vector<double> ms, blend_ms, clearance_mm, joint_length;
   std::map<std::string, std::vector<int>> failures;
   std::map<int, std::vector<int>> planned_by;  ///< PathResult::attempt -> the seeds it planned
   const auto section_started = Clock::now();
@@ -358,6 +358,8 @@ GeneratedNumbers run_generated(const Options& opt) {
         numbers.stops += result.stops;
         numbers.slowed += result.slowed_corners;
         blend_ms.push_back(result.blend_us / 1000.0);
+        clearance_mm.push_back(result.min_clearance * 1e3);
+        joint_length.push_back(result.joint_length);
         if (opt.feed_check_all) {
           const FeedLine feed = check_feed(seed, generated.scene);
           ++numbers.planned_checked;
@@ -392,6 +394,13 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::printf("  time stamps of the planned ones: %d blended; the robot stops at %d of their %d corners and slows for "
               "%d; the blended trajectory takes a median %.2f ms\n",
               numbers.blended, numbers.stops, numbers.corners, numbers.slowed, median(blend_ms));
+  if (!clearance_mm.empty()) {
+    const auto under_1mm = std::count_if(clearance_mm.begin(), clearance_mm.end(), [](double c) { return c < 1.0; });
+    std::printf("  their least clearance: median %.2f mm, 10th percentile %.2f mm, lowest %.3f mm, %td under 1 mm; "
+                "joint-space length: median %.2f rad\n",
+                median(clearance_mm), rrsim::bench::percentile(clearance_mm, 0.10),
+                *std::min_element(clearance_mm.begin(), clearance_mm.end()), under_1mm, median(joint_length));
+  }
   std::printf("  the attempt on its goal that planned each (PathResult::attempt):");
   for (const auto& [attempt, seeds] : planned_by) {
     std::string list;

@@ -77,13 +77,14 @@ void render_path(const Scene& scene, const PathResult& path, const std::filesyst
   for (const PathEvent& e : path.events) picture.events.push_back({e.index, e.text});
   write_png(dir / "path_sheet.png", render_path_sheet(scene, picture, View::oblique).image);
   std::cout << "wrote " << (dir / "path_sheet.png").string() << "\n";
-  const PathVideo video = write_path_video(scene, picture, View::oblique, dir);
+  const PathVideo video = write_path_video(scene, picture, View::oblique, dir / "path");
   std::cout << "wrote " << video.file.string() << " (" << video.codec << ", " << video.frames << " frames)\n";
 }
 
 /// `--render` where no path is found: stuck.png, the configuration where the method stopped on the
 /// goal the message describes (PathResult::stuck_retraction), with why under it; and
-/// stuck_sheet.png, the way back from that goal to there as a sequence with its events.
+/// stuck_sheet.png and stuck.mp4 (or .avi), the way back from that goal to there as a sequence
+/// with its events and as a video.
 void render_stuck(const Scene& scene, const PathResult& path, const std::filesystem::path& dir) {
   if (path.stuck_retraction.empty()) {
     std::cerr << "rrsim plan: --render: nothing drawn (no way back from a goal to show)\n";
@@ -92,8 +93,9 @@ void render_stuck(const Scene& scene, const PathResult& path, const std::filesys
   prepare_output_folder(dir, "--render");
   ConfigurationNotes notes;
   const std::size_t steps = path.stuck_retraction.size() - 1;
-  const bool pull_back = path.method == "pull-back";
-  notes.source = std::string("where the ") + (pull_back ? "pull-back" : "middle configurations") + " stopped, " +
+  const bool pull_back = path.method == to_string(PathMethod::pull_back);
+  notes.source = std::string("where the ") + method_phrase(pull_back ? PathMethod::pull_back : PathMethod::waypoints) +
+                 " stopped, " +
                  std::to_string(steps) + (pull_back ? " proven" : " checked") + " step" + (steps == 1 ? "" : "s") +
                  " back from the goal";
   notes.remarks.push_back(path.stuck_reason);
@@ -113,6 +115,8 @@ void render_stuck(const Scene& scene, const PathResult& path, const std::filesys
   const std::filesystem::path sequence = dir / "stuck_sheet.png";
   write_png(sequence, render_path_sheet(scene, way, View::oblique).image);
   std::cout << "wrote " << sequence.string() << "\n";
+  const PathVideo video = write_path_video(scene, way, View::oblique, dir / "stuck");
+  std::cout << "wrote " << video.file.string() << " (" << video.codec << ", " << video.frames << " frames)\n";
 }
 
 /// `--feed-check`: whether the joints before the first wall can feed the arm back through it, from
@@ -197,7 +201,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--render", options->render,
                    "write path_sheet.png and a video into this folder; where no path is found, stuck.png: the "
                    "configuration where the pull-back (or the middle configurations) stopped on the goal the "
-                   "message describes, with why, and stuck_sheet.png: the way back from that goal to there");
+                   "message describes, with why, and stuck_sheet.png and a video (stuck.mp4 or stuck.avi): the way "
+                   "back from that goal to there");
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--pull-joint", options->pull_joint,

@@ -60,7 +60,7 @@ int run_render(const RenderOptions& options) {
     const View view = std::find(views.begin(), views.end(), View::oblique) != views.end() ? View::oblique : views.front();
     write_png(dir / "path_sheet.png", render_path_sheet(scene, path, view).image);
     say(dir / "path_sheet.png");
-    const PathVideo video = write_path_video(scene, path, view, dir);
+    const PathVideo video = write_path_video(scene, path, view, dir / "path");
     std::cout << "wrote " << video.file.string() << " (" << video.codec << ", " << video.frames << " frames)\n";
   }
   return 0;

@@ -129,7 +129,7 @@ PathSheet render_path_sheet(const Scene& scene, const PathPicture& path, View vi
   return sheet;
 }
 
-PathVideo write_path_video(const Scene& scene, const PathPicture& path, View view, const std::filesystem::path& dir,
+PathVideo write_path_video(const Scene& scene, const PathPicture& path, View view, const std::filesystem::path& stem,
                            const RenderStyle& style) {
   check_path(scene, path);
   const auto frames = sheet_frames(path);
@@ -148,8 +148,9 @@ PathVideo write_path_video(const Scene& scene, const PathPicture& path, View vie
   struct Choice { const char* codec; const char* extension; int fourcc; };
   for (const Choice& choice : {Choice{"H.264", ".mp4", cv::VideoWriter::fourcc('a', 'v', 'c', '1')},
                                Choice{"MJPG", ".avi", cv::VideoWriter::fourcc('M', 'J', 'P', 'G')}}) {
-    video.file = dir / (std::string("path") + choice.extension);
-    temp = dir / (std::string(".path.partial") + choice.extension);
+    video.file = stem;
+    video.file += choice.extension;
+    temp = stem.parent_path() / ("." + stem.filename().string() + ".partial" + choice.extension);
     if (writer.open(temp.string(), cv::CAP_FFMPEG, choice.fourcc, video.fps, cv::Size(video.width, video.height))) {
       video.codec = choice.codec;
       break;
@@ -157,7 +158,7 @@ PathVideo write_path_video(const Scene& scene, const PathPicture& path, View vie
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
   }
-  if (!writer.isOpened()) throw std::runtime_error("no video codec opens for " + (dir / "path.mp4").string());
+  if (!writer.isOpened()) throw std::runtime_error("no video codec opens for " + stem.string() + ".mp4");
 
   // Hold the start and the goal for a moment; the motion itself takes two frames per waypoint,
   // between 3 and 20 seconds.
@@ -172,7 +173,7 @@ PathVideo write_path_video(const Scene& scene, const PathPicture& path, View vie
     const Eigen::VectorXd q = at_fraction(path, u, position);
     canvas.setTo(bgr(style.panel_background));
     LabelPlacer placer(render_detail::to_box(panel));
-    render_detail::draw_panel_frame(canvas, panel, projection, scene.name + ", " + view_caption(view), style, placer,
+    render_detail::draw_panel_frame(canvas, panel, projection, scene.name + ": " + path.name + ", " + view_caption(view), style, placer,
                                     view != View::oblique);
     render_detail::ConfigurationParts parts;
     parts.joint_labels = false;

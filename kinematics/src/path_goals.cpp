@@ -86,9 +86,7 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
       PathResult attempt = plan_path(scene, goals.goals[tried].q, options);
       attempt.goal_extra_clearance = goals.goals[tried].extra_clearance;
       stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
-      const bool further = attempt.status == PathStatus::stuck && result.status == PathStatus::stuck &&
-                           attempt.stuck_retraction_length > result.stuck_retraction_length;
-      if (tried == 0 || stop || further) {
+      if (tried == 0 || stop || came_back_further(attempt, result)) {
         result = std::move(attempt);
         described = tried;
       }
@@ -101,7 +99,7 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
       why << "the scene's one goal solution";
     } else {
       why << "goal " << described + 1 << " of the " << tried << " tried";
-      why << ", the one the " << (options.method == PathMethod::pull_back ? "pull-back" : "middle configurations")
+      why << ", the one the " << method_phrase(options.method)
           << " came back furthest from";
       why << ": the scene's " << goals.own << " goal solution" << (goals.own > 1 ? "s" : "");
       if (tried > goals.own) {

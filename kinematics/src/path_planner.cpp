@@ -105,6 +105,10 @@ const char* to_string(PathMethod method) {
   return method == PathMethod::pull_back ? "pull-back" : "waypoints";
 }
 
+const char* method_phrase(PathMethod method) {
+  return method == PathMethod::pull_back ? "pull-back" : "middle configurations";
+}
+
 namespace {
 
 /// One planning attempt with these options (plan_path() below may make several).
@@ -299,7 +303,7 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     for (std::size_t k = 0; k < retries.size() && result.status == PathStatus::stuck; ++k) {
       PathResult again = plan_once(scene, goal_q, retries[k]);
       // Stuck again: the failure reported is the attempt's that came back furthest.
-      if (again.status == PathStatus::stuck && again.stuck_retraction_length <= result.stuck_retraction_length) continue;
+      if (again.status == PathStatus::stuck && !came_back_further(again, result)) continue;
       result = std::move(again);
       result.attempt = static_cast<int>(k) + 1;
     }

@@ -60,6 +60,9 @@ def main():
             with open(png, "rb") as f:
                 if f.read(8) != b"\x89PNG\r\n\x1a\n":
                     return png + " is not a PNG"
+        videos = [name for name in os.listdir(stuck_dir) if name in ("stuck.mp4", "stuck.avi")]
+        if len(videos) != 1 or os.path.getsize(os.path.join(stuck_dir, videos[0])) == 0:
+            return "no one video of the way back in " + stuck_dir + ": " + ", ".join(sorted(os.listdir(stuck_dir)))
         return "a path file was written: " + six_json if os.path.exists(six_json) else ""
 
     slow_cases = [

@@ -82,7 +82,7 @@ TEST(RenderPath, RejectsABadPath) {
 TEST(RenderPath, VideoHasTheFramesItReports) {
   const Scene scene = load_scene(sample("paper14.yaml"));
   const auto dir = scratch("video");
-  const PathVideo video = write_path_video(scene, test_path(scene), View::front, dir);
+  const PathVideo video = write_path_video(scene, test_path(scene), View::front, dir / "path");
   ASSERT_TRUE(std::filesystem::exists(video.file));
   EXPECT_GT(video.frames, 0);
   cv::VideoCapture capture(video.file.string());

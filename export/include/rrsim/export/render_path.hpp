@@ -57,10 +57,11 @@ struct PathVideo {
   double fps = 0.0;
 };
 
-/// Writes the motion as a video in `dir` (path.mp4 with H.264 when the OpenCV build can,
-/// else path.avi with MJPG), atomically; the robot moves linearly in joint space between
-/// waypoints, sampled uniformly in t. Throws std::runtime_error when no codec opens.
+/// Writes the motion as a video at `stem` plus an extension (DIR/path gives DIR/path.mp4 with
+/// H.264 when the OpenCV build can, else DIR/path.avi with MJPG), atomically; the robot moves
+/// linearly in joint space between waypoints, sampled uniformly in t. Throws std::runtime_error
+/// when no codec opens.
 PathVideo write_path_video(const Scene& scene, const PathPicture& path, View view,
-                           const std::filesystem::path& dir, const RenderStyle& style = {});
+                           const std::filesystem::path& stem, const RenderStyle& style = {});
 
 }  // namespace rrsim

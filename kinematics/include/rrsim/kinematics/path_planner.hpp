@@ -76,6 +76,9 @@ enum class PathMethod { pull_back, waypoints };
 /// Name as the command spells it: "pull-back", "waypoints".
 const char* to_string(PathMethod method);
 
+/// Name as a message spells it: "pull-back", "middle configurations".
+const char* method_phrase(PathMethod method);
+
 /// Options of plan_path().
 struct PathOptions {
   PathMethod method = PathMethod::pull_back;
@@ -185,6 +188,13 @@ struct PathResult {
   /// it was), or the middle configurations' way back from the goal ("back from the goal: ...").
   std::string stuck_reason;
 };
+
+/// Whether `attempt` is stuck and came back further than `reported` (stuck too): of two stuck
+/// attempts, on one goal or on several, the failure describes the one that came back further.
+inline bool came_back_further(const PathResult& attempt, const PathResult& reported) {
+  return attempt.status == PathStatus::stuck && reported.status == PathStatus::stuck &&
+         attempt.stuck_retraction_length > reported.stuck_retraction_length;
+}
 
 /// How the failure of plan_path(scene, options) begins to say which of the goals it tried it
 /// describes (the text after it names them).
