@@ -30,6 +30,7 @@ struct PlanOptions {
   std::string render;
   PathMethod method = PathMethod::pull_back;
   double step = PathOptions{}.step;
+  double free_clearance = PathOptions{}.free_clearance;  ///< metres, PathOptions::free_clearance
   double max_velocity = 0.0;      ///< rad/s for every joint; 0: the scene's solver.velocity (default 1 rad/s)
   double max_acceleration = 0.0;  ///< rad/s^2 for every joint; 0: the scene's solver.acceleration (default 2)
   std::uint64_t seed = 1;
@@ -136,6 +137,7 @@ int run_plan(const PlanOptions& options) {
   PathOptions plan;
   plan.method = options.method;
   plan.step = options.step;
+  plan.free_clearance = options.free_clearance;
   plan.seed = options.seed;
   plan.timing = scene.solver.timing;
   if (options.max_velocity > 0.0) {
@@ -205,6 +207,11 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "back from that goal to there");
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
+  plan->add_option("--free-clearance", options->free_clearance,
+                   "metres above the scene's margin the arm keeps from the obstacles, proven, as it straightens "
+                   "from the retracted configuration towards the start, where it has that room (default 0.002; "
+                   "0: validity alone)")
+      ->check(CLI::Range(0.0, 1.0));
   plan->add_option("--pull-joint", options->pull_joint,
                    "joint J (before the first wall) that pulls the arm back first, as in the paper, or auto (each one "
                    "before the first wall pulls in turn; the one that retracts the arm furthest is taken): it turns step by step while the rest of the arm "

@@ -114,6 +114,9 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
     if (!end.valid) {
       return refuse(k == 0 ? 0 : k - 1, k == 0 ? 0.0 : 1.0, end.problems.empty() ? "not valid" : end.problems.front());
     }
+    if (end.min_clearance < scene.solver.margin + options.clearance) {
+      return refuse(k == 0 ? 0 : k - 1, k == 0 ? 0.0 : 1.0, clearance_shortfall(scene, end.min_clearance, options));
+    }
   }
   for (std::size_t k = 1; k + 1 < path.size(); ++k) {
     if (within_limits(chain, path[k], end_validity.limit_slack)) continue;
@@ -121,7 +124,7 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
     return refuse(k - 1, 1.0, report.problems.empty() ? "not valid" : report.problems.front());
   }
   std::vector<Pair> pairs = proof_pairs(scene);
-  const double margin = scene.solver.margin;
+  const double margin = scene.solver.margin + options.clearance;
   const double diameter = 2.0 * chain.radius;
   auto segment = [&](int link) { return Segment{ws.points[static_cast<std::size_t>(link)], ws.points[static_cast<std::size_t>(link) + 1]}; };
   Eigen::VectorXd q(path.front().size());

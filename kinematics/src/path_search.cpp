@@ -9,7 +9,9 @@
 namespace rrsim::detail {
 
 /// Connects qa to qb by straight segments, appending the waypoints after qa (qb last).
-bool Planner::connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int depth, std::vector<Eigen::VectorXd>& out) {
+bool Planner::connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int depth, std::vector<Eigen::VectorXd>& out,
+                      const MotionOptions* keeping) {
+  const MotionOptions& motion = keeping ? *keeping : search_motion_;
   report("connecting, " + std::to_string(out.size()) + " waypoints");
   if (out_of_time()) return false;
   if (checks_left_ <= 0) {
@@ -17,7 +19,7 @@ bool Planner::connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int 
     return false;
   }
   --checks_left_;
-  const MotionCheck check = proofs_.certify(scene_, ws_, qb, qa, search_motion_);  // as the final path runs it
+  const MotionCheck check = proofs_.certify(scene_, ws_, qb, qa, motion);  // as the final path runs it
   if (check.valid) {
     out.push_back(qb);
     return true;
@@ -37,7 +39,7 @@ bool Planner::connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int 
     }
     if (!valid(m)) continue;
     std::vector<Eigen::VectorXd> trial;
-    if (connect(qa, m, depth - 1, trial) && connect(m, qb, depth - 1, trial)) {
+    if (connect(qa, m, depth - 1, trial, keeping) && connect(m, qb, depth - 1, trial, keeping)) {
       out.insert(out.end(), trial.begin(), trial.end());
       return true;
     }
@@ -48,8 +50,9 @@ bool Planner::connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int 
 }
 
 /// From q towards `target` along the straight joint-space line, each point pushed off the
-/// obstacles by the contact rows; appends the waypoints (target last) and returns whether it
-/// arrived, or gives up to connect() for the rest.
+/// obstacles by the contact rows, each step keeping the room of PathOptions::free_clearance where
+/// its ends have it; appends the waypoints (target last) and returns whether it arrived, or gives
+/// up to connect() for the rest (keeping that room first).
 bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, std::vector<Eigen::VectorXd>& out) {
   // No body is followed, but the openings' terms of cost() still pull the body points that were
   // in them towards `none`'s one point, the world origin: that draws the arm in as it straightens.
@@ -61,7 +64,7 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
   while (true) {
     report("straightening towards the start, " + std::to_string(out.size()) + " waypoints");
     if (out_of_time()) return false;
-    if (proofs_.certify(scene_, ws_, target, q, search_motion_).valid) {
+    if (clear_step(q, target, true)) {
       out.push_back(target);
       return true;
     }
@@ -70,7 +73,7 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
     const Eigen::VectorXd aim = from + a * (target - from);
     Eigen::VectorXd next = q;
     track(none, no_body, 0.0, aim, 0.0, next, 1.0, 0.0);
-    if (proofs_.certify(scene_, ws_, next, q, search_motion_).valid) {
+    if (clear_step(q, next, false)) {
       out.push_back(next);
       q = next;
       alpha = a;
@@ -79,7 +82,23 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
       h *= 0.5;
     }
   }
+  // No step keeps the room: first a connection that keeps it (where both ends have it), then any.
+  if (has_room(q) && has_room(target)) {
+    const MotionOptions keeping = keeping_room();
+    std::vector<Eigen::VectorXd> kept;
+    if (connect(q, target, options_.max_depth, kept, &keeping)) {
+      out.insert(out.end(), kept.begin(), kept.end());
+      return true;
+    }
+  }
   return connect(q, target, options_.max_depth, out);
+}
+
+bool Planner::clear_step(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, bool qb_is_target) {
+  const bool qa_room = has_room(qa), qb_room = has_room(qb);
+  if (qa_room && !qb_room && !qb_is_target) return false;
+  // Proven as the final path runs it, from qb to qa.
+  return proofs_.certify(scene_, ws_, qb, qa, qa_room && qb_room ? keeping_room() : search_motion_).valid;
 }
 
 /// Connects qa to qb by tree_connect() (tree_connect.hpp), appending the waypoints after qa

@@ -79,8 +79,10 @@ class Planner {
     search_motion_.meshes = false;
   }
 
-  /// Connects qa to qb by straight segments, appending the waypoints after qa (qb last).
-  bool connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int depth, std::vector<Eigen::VectorXd>& out);
+  /// Connects qa to qb by straight segments, appending the waypoints after qa (qb last); each
+  /// proven under `keeping` where given (MotionOptions::clearance), else the search's options.
+  bool connect(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, int depth, std::vector<Eigen::VectorXd>& out,
+               const MotionOptions* keeping = nullptr);
 
   /// The pull-back from `goal`: the retraction waypoints, goal first.
   bool pull_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd>& out);
@@ -123,9 +125,15 @@ class Planner {
                      std::vector<Eigen::VectorXd>& out);
 
   /// From q towards `target` along the straight joint-space line, each point pushed off the
-  /// obstacles by the contact rows; appends the waypoints (target last) and returns whether it
-  /// arrived, or gives up to connect() for the rest.
+  /// obstacles by the contact rows, each step keeping the room of PathOptions::free_clearance
+  /// where its ends have it (clear_step()); appends the waypoints (target last) and returns
+  /// whether it arrived, or gives up to connect() for the rest (keeping that room first).
   bool relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, std::vector<Eigen::VectorXd>& out);
+
+  /// Whether relax() may take the motion qa -> qb: proven to keep PathOptions::free_clearance
+  /// above the margin where both ends keep it, else valid; and, where qa keeps it, qb too (or
+  /// qb is the start, `target`, which may have less).
+  bool clear_step(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, bool qb_is_target);
 
   /// Connects qa to qb by tree_connect() (tree_connect.hpp), appending the waypoints after qa
   /// (qb last); on failure sets the last problem.
@@ -158,6 +166,22 @@ class Planner {
   /// certify_path() of `path` as the final check (measure()) runs it.
   PathCertificate certify_final(const std::vector<Eigen::VectorXd>& path) {
     return certify_path(scene_, ws_, path, options_.motion);
+  }
+
+  /// Whether q keeps PathOptions::free_clearance above the margin from the obstacles (the
+  /// search's primitives); false when that is 0.
+  bool has_room(const Eigen::VectorXd& q) {
+    if (options_.free_clearance <= 0.0) return false;
+    const ValidityReport report =
+        check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false});
+    return report.min_clearance >= scene_.solver.margin + options_.free_clearance;
+  }
+
+  /// The search's motion options, proving that room all along (MotionOptions::clearance).
+  MotionOptions keeping_room() const {
+    MotionOptions keeping = search_motion_;
+    keeping.clearance = options_.free_clearance;
+    return keeping;
   }
 
   bool valid(const Eigen::VectorXd& q) {

@@ -3,8 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace rrsim {
+
+std::string clearance_shortfall(const Scene& scene, double clearance, const MotionOptions& options) {
+  std::ostringstream out;
+  out << "keeps " << clearance << " m from the obstacles, less than the " << options.clearance
+      << " m asked above the margin of " << scene.solver.margin << " m";
+  return out.str();
+}
 
 std::vector<double> motion_levers(const Chain& chain) {
   std::vector<double> levers(static_cast<std::size_t>(chain.dof()));
@@ -40,10 +48,10 @@ MotionCheck check_motion(const Scene& scene, KinematicsWorkspace& ws, const Eige
     ++result.samples;
     result.min_clearance = std::min(result.min_clearance, report.min_clearance);
     result.mesh_clearance = std::min(result.mesh_clearance, report.mesh_clearance);
-    if (!report.valid) {
+    if (!report.valid || report.min_clearance < scene.solver.margin + options.clearance) {
       result.valid = false;
       result.invalid_t = t;
-      result.problem = report.problems.empty() ? "not valid" : report.problems.front();
+      result.problem = !report.problems.empty() ? report.problems.front() : clearance_shortfall(scene, report.min_clearance, options);
       return result;
     }
   }

@@ -3,8 +3,8 @@
 /// The motion proofs a planner has made (certify_motion(), motion_certificate.hpp), kept so that
 /// the final check of a path does not prove the very same motion twice: a proof is handed out
 /// again only for exactly the same call -- the same two configurations bit for bit, in the same
-/// order, and options under which certify_motion() runs the same check (the same max_move, and
-/// the mesh obstacles checked or not alike). certify_motion() is deterministic, so that proof
+/// order, and options under which certify_motion() runs the same check (the same max_move and
+/// clearance, and the mesh obstacles checked or not alike). certify_motion() is deterministic, so that proof
 /// is the one the final check would make. Private to the kinematics layer.
 
 #include "rrsim/kinematics/motion_certificate.hpp"
@@ -46,10 +46,10 @@ class SegmentProofs {
   /// Whether certify_motion() runs the same check under both: it reads max_move, and `meshes`
   /// only for a scene with mesh obstacles (then check_motion() decides instead).
   static bool same_check(const Scene& scene, const MotionOptions& a, const MotionOptions& b) {
-    static_assert(sizeof(MotionOptions) == 2 * sizeof(double), "same_check() must compare every field of MotionOptions");
+    static_assert(sizeof(MotionOptions) == 3 * sizeof(double), "same_check() must compare every field of MotionOptions");
     const bool meshes_a = a.meshes && !scene.meshes.empty();
     const bool meshes_b = b.meshes && !scene.meshes.empty();
-    return a.max_move == b.max_move && meshes_a == meshes_b;
+    return a.max_move == b.max_move && meshes_a == meshes_b && a.clearance == b.clearance;
   }
 
   std::vector<Proof> proofs_;

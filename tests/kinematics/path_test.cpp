@@ -358,6 +358,28 @@ TEST(PathPlanner, FinalProofIsEverySegmentCertifiedAfresh) {
   }
 }
 
+// Straightening from the retracted configuration towards the start, the arm keeps
+// PathOptions::free_clearance where it has the room: paper12's planned path keeps those 2 mm on
+// every segment (each proven again with MotionOptions::clearance), where without them its
+// straightening grazes wall1 (within half a millimetre).
+TEST(PathPlanner, StraighteningTowardsTheStartKeepsItsRoom) {
+  const Scene scene = load_sample("paper12");
+  const PathResult kept = plan_stopping(scene);
+  ASSERT_EQ(kept.status, PathStatus::found) << kept.failure;
+  KinematicsWorkspace ws(scene.robot);
+  const MotionOptions room{.clearance = PathOptions{}.free_clearance};
+  for (std::size_t k = 0; k + 1 < kept.waypoints.size(); ++k) {
+    const MotionCheck check = certify_motion(scene, ws, kept.waypoints[k], kept.waypoints[k + 1], room);
+    EXPECT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
+  }
+  EXPECT_GE(kept.min_clearance, scene.solver.margin + room.clearance);
+  PathOptions grazing_options = stopping_options();
+  grazing_options.free_clearance = 0.0;
+  const PathResult grazing = plan_path(scene, grazing_options);
+  ASSERT_EQ(grazing.status, PathStatus::found) << grazing.failure;
+  EXPECT_LT(grazing.min_clearance, 0.5e-3);
+}
+
 // A blended trajectory's blends are proven as polylines (certify_path), its other chords by the
 // planned segments they lie on; every chord certified on its own afresh is valid too, and the whole
 // path certified afresh as one polyline measures the same least clearance to within the half
@@ -829,6 +851,55 @@ TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
   EXPECT_GT(refuted, 10);
   EXPECT_GT(polylines_proven, 30);
   EXPECT_GT(polylines_refuted, 10);
+}
+
+// MotionOptions::clearance: a motion proven with it keeps that much above the margin by dense
+// sampling too; one whose end keeps less is refused, naming the shortfall; and on random motions
+// about paper14's goal solutions some motions proven with the margin alone are refused with it.
+TEST(MotionCertificate, KeepsTheClearanceAskedOrRefusesTheMotion) {
+  const Scene scene = load_sample("paper14");
+  KinematicsWorkspace ws(scene.robot);
+  IkOptions ik;
+  ik.all = true;
+  ik.max_candidates = 4;
+  const IkResult goals = solve_ik(scene, ik);
+  ASSERT_FALSE(goals.solutions.empty());
+  constexpr double kKeep = 0.003;
+  const MotionOptions keeping{.clearance = kKeep};
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const ValidityOptions free{.require_goal = false, .require_passages = false};
+  int kept = 0, refused_only_with_it = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::VectorXd& centre = goals.solutions[static_cast<std::size_t>(k) % goals.solutions.size()].q;
+    Eigen::VectorXd qa = centre, qb = centre;
+    for (Eigen::Index i = 0; i < qa.size(); ++i) {
+      qa[i] += 0.002 * noise(rng);
+      qb[i] += 0.03 * noise(rng);
+    }
+    const ValidityReport a = check_configuration(scene, ws, qa, free), b = check_configuration(scene, ws, qb, free);
+    if (!a.valid || !b.valid) continue;
+    const MotionCheck plain = certify_motion(scene, ws, qa, qb);
+    const MotionCheck with_room = certify_motion(scene, ws, qa, qb, keeping);
+    const MotionCheck sampled = check_motion(scene, ws, qa, qb, {.max_move = 2e-4, .clearance = kKeep});
+    if (with_room.valid) {
+      ++kept;
+      EXPECT_TRUE(plain.valid) << "motion " << k;
+      EXPECT_TRUE(sampled.valid) << "motion " << k << ": proven to keep 3 mm, but dense sampling finds " << sampled.problem;
+    } else if (plain.valid) {
+      ++refused_only_with_it;
+    }
+    if (std::min(a.min_clearance, b.min_clearance) < scene.solver.margin + kKeep) {
+      EXPECT_FALSE(with_room.valid) << "motion " << k << ": an end keeps less than asked";
+      EXPECT_FALSE(sampled.valid) << "motion " << k;
+      if (!with_room.valid) {
+        EXPECT_NE(with_room.problem.find("less than the 0.003 m asked"), std::string::npos) << with_room.problem;
+      }
+    }
+  }
+  std::printf("certify_motion keeping 3 mm: %d motions proven, %d proven only without it\n", kept, refused_only_with_it);
+  EXPECT_GT(kept, 20);
+  EXPECT_GT(refused_only_with_it, 20);
 }
 
 TEST(PathTiming, TrapezoidAndTriangleMeetAtTheCornerDistance) {

@@ -9,7 +9,7 @@
 /// axis). Each pair -- a link and an obstacle, or two non-adjacent links -- is measured at some
 /// t and next at t + budget / rate, the rate being the link's (for two links i < j, the rate of
 /// j relative to i, by the joints i + 1 .. j alone, the levers measured from them), the budget
-/// the pair's clearance above its bound (the obstacle margin, or 0 between links). So between
+/// the pair's clearance above its bound (the obstacle margin plus MotionOptions::clearance, or 0 between links). So between
 /// two measurements of a pair it cannot lose more than its clearance above the bound: the pair
 /// stays valid throughout, a proof for every t, not only the samples. A moving pair that comes
 /// within max_move / 10 of its bound is not proven (the motion is refused; the steps would

@@ -98,6 +98,12 @@ struct PathOptions {
   double previous_pull = 0.03;  ///< metres per radian: every joint's pull towards the last waypoint
   double contact_gap = 0.004;   ///< metres of clearance the one-sided contact rows keep while pulling back
   double contact_weight = 1e4;  ///< weight of those rows against the body-following ones
+  /// Metres above the margin the arm keeps from the obstacles while it straightens from the
+  /// retracted configuration towards the start, where it has that room: a step whose ends both
+  /// keep it must be proven to keep it all along (MotionOptions::clearance), and once the arm
+  /// keeps it, a step may not end closer. Where no step can, the connection falls back to
+  /// validity alone. 0: validity alone (the path may graze an obstacle in free space).
+  double free_clearance = 0.002;
   int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track, the body let lag further in them

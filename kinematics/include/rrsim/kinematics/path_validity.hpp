@@ -18,6 +18,9 @@ namespace rrsim {
 struct MotionOptions {
   double max_move = 1e-3;  ///< metres: the largest motion of any robot point between two checks
   bool meshes = true;      ///< check against the mesh obstacles themselves too (validity.hpp)
+  /// metres above the scene's margin that every link keeps from the obstacles along the motion
+  /// (proven as the margin is; 0: the margin alone)
+  double clearance = 0.0;
 };
 
 /// What check_motion() found.
@@ -29,6 +32,10 @@ struct MotionCheck {
   double mesh_clearance = 0.0; ///< smallest clearance to the mesh obstacles themselves (+inf when none)
   int samples = 0;
 };
+
+/// The problem of a configuration whose least obstacle clearance (metres) is below the scene's
+/// margin plus options.clearance, for a report.
+std::string clearance_shortfall(const Scene& scene, double clearance, const MotionOptions& options);
 
 /// lever_i of the bound above, one per joint (metres).
 std::vector<double> motion_levers(const Chain& chain);
