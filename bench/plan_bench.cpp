@@ -91,6 +91,7 @@ struct Options {
   std::vector<int> generated_seeds;  ///< empty: 1..generated
   std::string write_generated;       ///< folder for the generated scenes' files; empty: none
   bool feed_check_all = false;       ///< the feed check on the planned generated scenes too
+  double free_clearance = rrsim::PathOptions{}.free_clearance;  ///< of the generated scenes' plans
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -115,6 +116,10 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   app.add_option("--write-generated", o.write_generated, "write each generated scene to DIR/seedS.yaml");
   app.add_flag("--feed-check-all", o.feed_check_all,
                "run the feed check of the first wall on the planned generated scenes too (it should block none)");
+  app.add_option("--free-clearance", o.free_clearance,
+                 "PathOptions::free_clearance of the generated scenes' plans, metres (default 0.002; 0: the "
+                 "straightening towards the start keeps validity alone, as before it kept room)")
+      ->check(CLI::Range(0.0, 1.0));
   app.parse(argc, argv);
   if (!o.generated_seeds.empty()) o.generated = static_cast<int>(o.generated_seeds.size());
   o.samples = !no_samples;
@@ -347,6 +352,7 @@ GeneratedNumbers run_generated(const Options& opt) {
       }
       rrsim::PathOptions options;
       options.deadline = rrsim::Deadline::after(opt.generated_seconds);
+      options.free_clearance = opt.free_clearance;
       const auto started = Clock::now();
       const rrsim::PathResult result = rrsim::plan_path(generated.scene, options);
       took_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
@@ -608,8 +614,8 @@ int main(int argc, char** argv) {
   if (opt.generated > 0) {
     const std::string seeds = opt.generated_seeds.empty() ? "seeds 1.." + std::to_string(opt.generated)
                                                           : std::to_string(opt.generated) + (opt.generated == 1 ? " seed given" : " seeds given");
-    std::printf("\n== 4. Generated feasible scenes with a start, %s, pull-back, %.3g s budget each ==\n", seeds.c_str(),
-                opt.generated_seconds);
+    std::printf("\n== 4. Generated feasible scenes with a start, %s, pull-back, %.3g s budget each, free clearance %.3g mm ==\n",
+                seeds.c_str(), opt.generated_seconds, 1e3 * opt.free_clearance);
     std::fflush(stdout);
     const GeneratedNumbers generated = run_generated(opt);
     const double percent = generated.runs ? 100.0 * generated.success / generated.runs : 0.0;
