@@ -82,14 +82,21 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
       h *= 0.5;
     }
   }
-  // No step keeps the room: first a connection that keeps it (where both ends have it), then any.
+  // No step keeps the room: first a connection that keeps it (where both ends have it), on half
+  // the checks left, then any; what the first found wrong is not the failure's to report.
   if (has_room(q) && has_room(target)) {
     const MotionOptions keeping = keeping_room();
+    const int checks = checks_left_;
+    const std::string problem = last_problem_;
+    checks_left_ = checks / 2;
     std::vector<Eigen::VectorXd> kept;
-    if (connect(q, target, options_.max_depth, kept, &keeping)) {
+    const bool connected = connect(q, target, options_.max_depth, kept, &keeping);
+    checks_left_ += checks - checks / 2;
+    if (connected) {
       out.insert(out.end(), kept.begin(), kept.end());
       return true;
     }
+    last_problem_ = problem;
   }
   return connect(q, target, options_.max_depth, out);
 }

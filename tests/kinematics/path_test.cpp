@@ -191,13 +191,14 @@ TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
   }
 }
 
-// Generated seeds with a thick hole by the base (threaded by L4 in 809, 711, 727 and 405, by L5
-// in 230) and a second thick hole, gap or a thin hole beyond: every slide lets the body lag more than
-// max_lag behind its track in the first wall until one of the last three retries (the openings
-// first, twice that lag allowed, a ninth of the step; PathResult::attempt 8 to 10) feeds it
-// through; the path is proven as every other.
+// Generated seeds with a thick hole by the base (threaded by L4 in 809, 727, 405 and 1310, by L5
+// in 230) and a second thick hole, gap or a thin hole beyond: every attempt before the last three
+// retries (the openings first, twice max_lag allowed, a ninth of the step; PathResult::attempt 8
+// to 10) is stuck, and one of those feeds it through; the path is proven as every other. (Seed
+// 711, chosen with them, is planned by attempt 6 since the straightening keeps free clearance:
+// that attempt came back through every wall before and found no connection to the start.)
 TEST(PathPlanner, PullBackLetsTheBodyLagFurtherWhereNothingElsePasses) {
-  for (const std::uint64_t seed : {809u, 711u, 727u, 405u, 230u}) {
+  for (const std::uint64_t seed : {809u, 727u, 405u, 230u, 1310u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
     const Scene scene = generate_feasible_scene(seed).scene;
     PathOptions options;
