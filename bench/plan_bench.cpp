@@ -365,16 +365,6 @@ GeneratedNumbers run_generated(const Options& opt) {
         numbers.slowed += result.slowed_corners;
         blend_ms.push_back(result.blend_us / 1000.0);
         clearance_mm.push_back(result.min_clearance * 1e3);
-        if (std::getenv("RRSIM_DUMP_CLR")) {
-          rrsim::KinematicsWorkspace ws(generated.scene.robot);
-          double worst = 1e9; std::size_t at = 0;
-          for (std::size_t k = 0; k < result.waypoints.size(); ++k) {
-            const double c = rrsim::check_configuration(generated.scene, ws, result.waypoints[k], {.require_goal = false, .require_passages = false}).min_clearance;
-            if (c < worst) worst = c, at = k;
-          }
-          std::size_t first_event = result.events.empty() ? 0 : result.events.front().index;
-          std::fprintf(stderr, "CLR seed %d path %.3f worst_wp %.3f at %zu of %zu first_event %zu attempt %d stops %d\n", seed, result.min_clearance*1e3, worst*1e3, at, result.waypoints.size(), first_event, result.attempt, result.stops);
-        }
         joint_length.push_back(result.joint_length);
         if (opt.feed_check_all) {
           const FeedLine feed = check_feed(seed, generated.scene);
