@@ -61,10 +61,13 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
   const std::vector<BodyPoint> no_body;
   Eigen::VectorXd q = from;
   double alpha = 0.0, h = 0.1;
+  // Whether q and the target keep the room (has_room()), each measured once.
+  bool q_room = has_room(q);
+  const bool target_room = has_room(target);
   while (true) {
     report("straightening towards the start, " + std::to_string(out.size()) + " waypoints");
     if (out_of_time()) return false;
-    if (clear_step(q, target, true)) {
+    if (clear_step(q, q_room, target, target_room, true)) {
       out.push_back(target);
       return true;
     }
@@ -73,9 +76,11 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
     const Eigen::VectorXd aim = from + a * (target - from);
     Eigen::VectorXd next = q;
     track(none, no_body, 0.0, aim, 0.0, next, 1.0, 0.0);
-    if (clear_step(q, next, false)) {
+    const bool next_room = has_room(next);
+    if (clear_step(q, q_room, next, next_room, false)) {
       out.push_back(next);
       q = next;
+      q_room = next_room;
       alpha = a;
       h = std::min(0.1, 1.5 * h);
     } else {
@@ -84,7 +89,7 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
   }
   // No step keeps the room: first a connection that keeps it (where both ends have it), on half
   // the checks left, then any; what the first found wrong is not the failure's to report.
-  if (has_room(q) && has_room(target)) {
+  if (q_room && target_room) {
     const MotionOptions keeping = keeping_room();
     const int checks = checks_left_;
     const std::string problem = last_problem_;
@@ -101,8 +106,8 @@ bool Planner::relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, 
   return connect(q, target, options_.max_depth, out);
 }
 
-bool Planner::clear_step(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, bool qb_is_target) {
-  const bool qa_room = has_room(qa), qb_room = has_room(qb);
+bool Planner::clear_step(const Eigen::VectorXd& qa, bool qa_room, const Eigen::VectorXd& qb, bool qb_room,
+                         bool qb_is_target) {
   if (qa_room && !qb_room && !qb_is_target) return false;
   // Proven as the final path runs it, from qb to qa.
   return proofs_.certify(scene_, ws_, qb, qa, qa_room && qb_room ? keeping_room() : search_motion_).valid;

@@ -130,10 +130,10 @@ class Planner {
   /// whether it arrived, or gives up to connect() for the rest (keeping that room first).
   bool relax(const Eigen::VectorXd& from, const Eigen::VectorXd& target, std::vector<Eigen::VectorXd>& out);
 
-  /// Whether relax() may take the motion qa -> qb: proven to keep PathOptions::free_clearance
-  /// above the margin where both ends keep it, else valid; and, where qa keeps it, qb too (or
-  /// qb is the start, `target`, which may have less).
-  bool clear_step(const Eigen::VectorXd& qa, const Eigen::VectorXd& qb, bool qb_is_target);
+  /// Whether relax() may take the motion qa -> qb, given whether each keeps the room
+  /// (has_room()): proven to keep PathOptions::free_clearance above the margin where both do,
+  /// else valid; and, where qa keeps it, qb too (or qb is the start, `target`, which may have less).
+  bool clear_step(const Eigen::VectorXd& qa, bool qa_room, const Eigen::VectorXd& qb, bool qb_room, bool qb_is_target);
 
   /// Connects qa to qb by tree_connect() (tree_connect.hpp), appending the waypoints after qa
   /// (qb last); on failure sets the last problem.
