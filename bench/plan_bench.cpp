@@ -117,8 +117,8 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   app.add_flag("--feed-check-all", o.feed_check_all,
                "run the feed check of the first wall on the planned generated scenes too (it should block none)");
   app.add_option("--free-clearance", o.free_clearance,
-                 "PathOptions::free_clearance of the generated scenes' plans, metres (default 0.002; 0: the "
-                 "straightening towards the start keeps validity alone, as before it kept room)")
+                 "PathOptions::free_clearance of the generated scenes' plans, metres (default 0.002; 0: "
+                 "validity alone, the paths as planned: no room kept while straightening, no waypoint pushed)")
       ->check(CLI::Range(0.0, 1.0));
   app.parse(argc, argv);
   if (!o.generated_seeds.empty()) o.generated = static_cast<int>(o.generated_seeds.size());
@@ -299,6 +299,7 @@ struct GeneratedNumbers {
   int planned_checked = 0, planned_blocked = 0;  ///< with --feed-check-all: planned scenes checked, and blocked (wrongly)
   int blended = 0;                    ///< planned scenes whose time stamps are a blended trajectory
   int corners = 0, stops = 0, slowed = 0;  ///< over the planned scenes: inner waypoints, stops there, slowed ones
+  std::vector<double> before_push_mm;  ///< of the planned paths whose waypoints were pushed: their least clearance as planned
   double median_ms = 0.0;
   double p99_ms = 0.0;
 };
@@ -366,6 +367,7 @@ GeneratedNumbers run_generated(const Options& opt) {
         blend_ms.push_back(result.blend_us / 1000.0);
         clearance_mm.push_back(result.min_clearance * 1e3);
         joint_length.push_back(result.joint_length);
+        if (result.clearance_pushed > 0) numbers.before_push_mm.push_back(result.clearance_before_push * 1e3);
         if (opt.feed_check_all) {
           const FeedLine feed = check_feed(seed, generated.scene);
           ++numbers.planned_checked;
@@ -406,6 +408,13 @@ GeneratedNumbers run_generated(const Options& opt) {
                 "joint-space length: median %.2f rad\n",
                 median(clearance_mm), rrsim::bench::percentile(clearance_mm, 0.10),
                 *std::min_element(clearance_mm.begin(), clearance_mm.end()), under_1mm, median(joint_length));
+  }
+  if (!numbers.before_push_mm.empty()) {
+    const std::vector<double>& before = numbers.before_push_mm;
+    std::printf("  waypoints pushed off the obstacles on %zu of them (PathResult::clearance_pushed); as planned those "
+                "kept a median %.2f mm, lowest %.3f mm, %td under 1 mm\n",
+                before.size(), median(before), *std::min_element(before.begin(), before.end()),
+                std::count_if(before.begin(), before.end(), [](double c) { return c < 1.0; }));
   }
   std::printf("  the attempt on its goal that planned each (PathResult::attempt):");
   for (const auto& [attempt, seeds] : planned_by) {

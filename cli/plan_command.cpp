@@ -208,9 +208,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--step", options->step, "metres of retraction per pull-back step (default 0.015)")
       ->check(CLI::PositiveNumber);
   plan->add_option("--free-clearance", options->free_clearance,
-                   "metres above the scene's margin the arm keeps from the obstacles, proven, as it straightens "
-                   "from the retracted configuration towards the start, where it has that room (default 0.002; "
-                   "0: validity alone)")
+                   "metres above the scene's margin the arm keeps from the obstacles where it has that room: "
+                   "proven as it straightens from the retracted configuration towards the start, and any "
+                   "planned waypoint that keeps less is pushed off the obstacles where that raises the path's "
+                   "clearance (default 0.002; 0: validity alone, the path as planned)")
       ->check(CLI::Range(0.0, 1.0));
   plan->add_option("--pull-joint", options->pull_joint,
                    "joint J (before the first wall) that pulls the arm back first, as in the paper, or auto (each one "

@@ -29,6 +29,7 @@ rrsim_add_layer(kinematics
     src/pull_back.cpp
     src/body_tracking.cpp
     src/path_shortcut.cpp
+    src/path_clearance.cpp
     src/middle_configurations.cpp
     src/tree_connect.cpp
     src/feed_check.cpp

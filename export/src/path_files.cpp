@@ -34,6 +34,7 @@ std::string path_json(const Scene& scene, const PathResult& path) {
         {"attempt", path.attempt},
         {"goal_extra_clearance", path.goal_extra_clearance},
         {"shortened_from", path.shortened_from},
+        {"clearance_pushed", path.clearance_pushed},
         {"planned_waypoints", path.planned_waypoints},
         {"corners", path.corners},
         {"stops", path.stops},
@@ -47,6 +48,7 @@ std::string path_json(const Scene& scene, const PathResult& path) {
     doc["stats"]["orientation_wrist_rad_per_m"] = path.orientation_wrist_rate;
     doc["stats"]["orientation_planned_wrist_rad_per_m"] = path.orientation_planned_wrist_rate;
   }
+  if (path.clearance_pushed > 0) doc["stats"]["clearance_before_push"] = path.clearance_before_push;
   if (!path.pull_joint_stop.empty()) {
     doc["stats"]["pull_joint"] = path.pull_joint;
     doc["stats"]["pull_joint_retraction"] = path.pull_joint_retraction;
@@ -91,6 +93,10 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   out << "  joint-space length " << path.joint_length << " rad, tool path " << path.tool_length << " m\n";
   out << "  min clearance " << path.min_clearance << " m measured at " << path.motion_samples
       << " configurations; the motion between them is proven to keep the margin of " << scene.solver.margin << " m\n";
+  if (path.clearance_pushed > 0) {
+    out << "  " << path.clearance_pushed << " waypoints pushed off the obstacles where the path kept less than the "
+        << "free clearance asked: " << path.clearance_before_push << " m as planned\n";
+  }
   if (!scene.meshes.empty()) out << "  min clearance to the meshes themselves " << path.mesh_clearance << " m\n";
   if (path.orientation_held >= 0) {
     out << "  tool orientation held at " << path.orientation_held << " of the " << path.orientation_inner

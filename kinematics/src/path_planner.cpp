@@ -63,6 +63,23 @@ std::string measure(const Scene& scene, PathResult& result, const MotionOptions&
   return problem;
 }
 
+/// The path's waypoints pushed off the obstacles where they keep less than
+/// PathOptions::free_clearance (Planner::raise_clearance()), measured again; left as planned
+/// should that final check refuse them (it does not: every motion changed was proven).
+void raise_clearance(const Scene& scene, const PathOptions& options, detail::Planner& planner, PathResult& result) {
+  std::vector<Eigen::VectorXd> raised = result.waypoints;
+  const int pushed = planner.raise_clearance(raised);
+  if (pushed == 0) return;
+  PathResult before = result;
+  result.waypoints = std::move(raised);
+  if (!measure(scene, result, options.motion, planner.proofs()).empty()) {
+    result = std::move(before);
+    return;
+  }
+  result.clearance_pushed = pushed;
+  result.clearance_before_push = before.min_clearance;
+}
+
 /// The path's time stamps passing its corners at speed (path_blending.hpp): its waypoints, proven
 /// by measure(), become the blended trajectory's samples. The blends are proven afresh; the other
 /// chords lie on the path's segments, so the path's proof holds for them, and its least clearance
@@ -216,6 +233,9 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     if (!problem.empty() && options.method == PathMethod::waypoints && planner.prove_segments(forward)) {
       result.waypoints = forward;
       problem = measure(scene, result, options.motion, planner.proofs());
+    }
+    if (problem.empty() && result.min_clearance < scene.solver.margin + options.free_clearance) {
+      raise_clearance(scene, options, planner, result);
     }
     result.status = PathStatus::found;
     result.t = time_parameterise(result.waypoints, options.timing);

@@ -149,6 +149,14 @@ class Planner {
   /// it). Unchanged where a segment of `path` is not proven itself, or when the deadline passes.
   std::vector<Eigen::VectorXd> shortened(const std::vector<Eigen::VectorXd>& path);
 
+  /// Pushes the waypoints of `path` that keep less than PathOptions::free_clearance above the
+  /// margin off the obstacles they are near (the least joint motion that moves each such pair out,
+  /// push_off()), and inserts such a pushed waypoint where a motion comes closer between its ends
+  /// than they do. A change is kept only where both its motions are proven to keep what their
+  /// ends keep (up to that room), so the path's least clearance never falls; the start and the
+  /// goal stay. Returns how many waypoints were pushed or inserted (path_clearance.cpp).
+  int raise_clearance(std::vector<Eigen::VectorXd>& path);
+
   std::string stuck() const { return stuck_; }
   /// Metres of retraction pull_back() proved before it stopped (all of it when it came through).
   double stuck_retraction() const { return stuck_retraction_; }
@@ -190,6 +198,12 @@ class Planner {
 
  private:
   void report(const std::string& what);
+
+  /// Least obstacle clearance at q (the search's primitives), metres.
+  double obstacle_clearance(const Eigen::VectorXd& q);
+  /// Moves q, whose least obstacle clearance is `clearance`, off the obstacles towards the room of
+  /// PathOptions::free_clearance, keeping it valid; true when its clearance rose (updated).
+  bool push_off(Eigen::VectorXd& q, double& clearance);
 
   void clamp_limits(Eigen::VectorXd& q) const {
     for (Eigen::Index i = 0; i < q.size(); ++i) {

@@ -381,6 +381,38 @@ TEST(PathPlanner, StraighteningTowardsTheStartKeepsItsRoom) {
   EXPECT_LT(grazing.min_clearance, 0.5e-3);
 }
 
+// Where a planned path keeps less than PathOptions::free_clearance, its waypoints are pushed off
+// the obstacles (and pushed ones inserted where a motion dips between its ends), each change kept
+// only where its motions are proven and keep what the motions they replace kept. The middle
+// configurations' paths on the paper's scenes come within 1.5 mm as planned; pushed, they keep
+// half a millimetre more, valid by independent 1 mm samples; without the room asked nothing is
+// pushed and the path is the one planned. So is the pull-back's on generated seed 62, whose
+// straightening has no room to keep (its ends keep 1 mm) and dips to 0.13 mm between them
+// (without the room asked its straightening differs too, so only that nothing is pushed).
+TEST(PathPlanner, PushingWaypointsOffTheObstaclesRaisesTheLeastClearance) {
+  const auto expect_raised = [](const Scene& scene, PathOptions options, bool same_plan) {
+    const PathResult raised = expect_valid_path(scene, options);
+    EXPECT_GT(raised.clearance_pushed, 0);
+    EXPECT_LT(raised.clearance_before_push, 1.5e-3);
+    EXPECT_GT(raised.min_clearance, raised.clearance_before_push + 0.5e-3);
+    options.free_clearance = 0.0;
+    const PathResult planned = plan_path(scene, options);
+    ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
+    EXPECT_EQ(planned.clearance_pushed, 0);
+    if (same_plan) {
+      EXPECT_EQ(planned.min_clearance, raised.clearance_before_push);
+    }
+  };
+  for (const char* name : {"paper12", "paper14"}) {
+    SCOPED_TRACE(name);
+    PathOptions options = stopping_options();
+    options.method = PathMethod::waypoints;
+    expect_raised(load_sample(name), options, true);
+  }
+  SCOPED_TRACE("generated seed 62");
+  expect_raised(generate_feasible_scene(62).scene, stopping_options(), false);
+}
+
 // A blended trajectory's blends are proven as polylines (certify_path), its other chords by the
 // planned segments they lie on; every chord certified on its own afresh is valid too, and the whole
 // path certified afresh as one polyline measures the same least clearance to within the half

@@ -102,7 +102,11 @@ struct PathOptions {
   /// retracted configuration towards the start, where it has that room: a step whose ends both
   /// keep it must be proven to keep it all along (MotionOptions::clearance), and once the arm
   /// keeps it, a step may not end closer. Where no step can, the connection falls back to
-  /// validity alone. 0: validity alone (the path may graze an obstacle in free space).
+  /// validity alone. Then, by either method, where the planned path keeps less, its waypoints
+  /// are pushed off the obstacles, and pushed ones inserted where a motion dips between its ends,
+  /// each change kept only where its motions are proven and keep what those they replace kept
+  /// (PathResult::clearance_pushed); after the held orientation, which a push may bend slightly.
+  /// 0: validity alone, the path as planned (it may graze an obstacle in free space).
   double free_clearance = 0.002;
   int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
@@ -173,6 +177,10 @@ struct PathResult {
   int pull_joint_steps = 0;               ///< its steps: the waypoints just before the goal
   std::string pull_joint_stop;            ///< why it stopped pulling
   int shortened_from = 0;                 ///< waypoints before PathOptions::shorten dropped some (0: none dropped)
+  /// Waypoints pushed off the obstacles, or inserted pushed, where the planned path kept less
+  /// than PathOptions::free_clearance (0: none), and the planned path's least clearance before.
+  int clearance_pushed = 0;
+  double clearance_before_push = 0.0;
   /// which attempt on its goal found the path: 0 the first; 1..R the pull-back's retries in their
   /// order (PathOptions::retry; R = 10); R + 1 the middle configurations after them
   /// (PathOptions::fallback_to_waypoints). When none did: the pull-back's attempt that `failure`

@@ -1,0 +1,187 @@
+#include "path_search.hpp"
+
+#include "rrsim/geometry/clearance.hpp"
+#include "rrsim/kinematics/forward_kinematics.hpp"
+
+#include <Eigen/Cholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rrsim::detail {
+namespace {
+
+/// Unit gradient at p of the signed distance to `obstacle` (central differences; the distance is
+/// 1-Lipschitz, so its gradient is a unit vector wherever it exists).
+Vec3 distance_gradient(const Obstacle& obstacle, const Vec3& p) {
+  constexpr double h = 1e-6;
+  Vec3 g;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vec3 e = h * Vec3::Unit(axis);
+    g[axis] = (signed_distance(p + e, obstacle) - signed_distance(p - e, obstacle)) / (2.0 * h);
+  }
+  const double norm = g.norm();
+  return norm > 1e-9 ? Vec3(g / norm) : Vec3::Zero();
+}
+
+}  // namespace
+
+double Planner::obstacle_clearance(const Eigen::VectorXd& q) {
+  return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false})
+      .min_clearance;
+}
+
+bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
+  const Chain& chain = scene_.robot;
+  const int n = chain.dof();
+  // Each link-obstacle pair below the room asked (and a little more, so that the step clears it)
+  // is a row: the distance's rate along the joints that move that link's closest point.
+  const double want = scene_.solver.margin + options_.free_clearance;
+  const double aim = want + 0.25 * options_.free_clearance;
+  const double before = clearance;
+  for (int iteration = 0; iteration < 4 && clearance < want; ++iteration) {
+    forward_kinematics(chain, ws_, q);
+    std::vector<Eigen::RowVectorXd> rows;
+    std::vector<double> short_by;
+    for (int link = 1; link <= n; ++link) {
+      const Segment segment = link_segment(ws_, link);
+      for (const NamedObstacle& named : scene_.obstacles) {
+        const Obstacle& obstacle = named.shape;
+        if (keeps_distance(segment, obstacle, aim + chain.radius)) continue;
+        const SegmentDistance closest = signed_distance(segment, obstacle);
+        const Vec3 p = segment.a + closest.t * (segment.b - segment.a);
+        const Vec3 normal = distance_gradient(obstacle, p);
+        Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
+        for (int j = 0; j < link; ++j) {
+          const std::size_t js = static_cast<std::size_t>(j);
+          row[j] = normal.dot(ws_.joint_axes[js].cross(p - ws_.points[js + 1]));
+        }
+        rows.push_back(row);
+        short_by.push_back(aim - (closest.distance - chain.radius));
+      }
+    }
+    if (rows.empty()) break;
+    Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), n);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      J.row(static_cast<Eigen::Index>(r)) = rows[r];
+      b[static_cast<Eigen::Index>(r)] = short_by[r];
+    }
+    // The least joint motion that moves each pair out by what it lacks (damped where pairs pull
+    // against each other), at most 0.05 rad on a joint.
+    Eigen::MatrixXd JJt = J * J.transpose();
+    JJt.diagonal().array() += 1e-6;
+    Eigen::VectorXd dq = J.transpose() * JJt.ldlt().solve(b);
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (!std::isfinite(largest)) break;
+    if (largest > 0.05) dq *= 0.05 / largest;
+    bool improved = false;
+    for (int halving = 0; halving < 3 && !improved; ++halving, dq *= 0.5) {
+      Eigen::VectorXd trial = q + dq;
+      clamp_limits(trial);
+      if (!valid(trial)) continue;
+      const double reached = obstacle_clearance(trial);
+      if (reached > clearance + 1e-7) {
+        q = trial;
+        clearance = reached;
+        improved = true;
+      }
+    }
+    if (!improved) break;
+  }
+  return clearance > before + 1e-7;
+}
+
+int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
+  if (options_.free_clearance <= 0.0 || path.size() < 3) return 0;
+  const double want = scene_.solver.margin + options_.free_clearance;
+  // The least clearance a motion's proof measured (-inf when it is not proven); the proofs are
+  // kept, so the final check takes them again.
+  const auto kept = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const MotionCheck* known = proofs_.find(scene_, a, b, search_motion_);
+    const MotionCheck check = known ? *known : proofs_.certify(scene_, ws_, a, b, search_motion_);
+    return check.valid ? check.min_clearance : -std::numeric_limits<double>::infinity();
+  };
+  std::vector<double> room(path.size()), along(path.size() - 1);
+  for (std::size_t k = 0; k < path.size(); ++k) room[k] = obstacle_clearance(path[k]);
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) along[k] = kept(path[k], path[k + 1]);
+  // A change must leave each motion it replaces keeping at least what that kept (or the room):
+  // the path's least clearance does not fall.
+  const auto holds = [&](double now, double before) { return now >= std::min(before, want) - 1e-12; };
+  // dirty[k]: waypoint k or a neighbour changed in the last round (all at first); only there can
+  // a push or a split that failed before succeed now.
+  std::vector<char> dirty(path.size(), 1);
+  int pushed = 0;
+  for (int round = 0; round < 6; ++round) {
+    std::vector<char> changed(path.size(), 0);
+    // A waypoint short of the room, pushed off what it is near.
+    for (std::size_t k = 1; k + 1 < path.size(); ++k) {
+      if (options_.deadline.expired()) return pushed;
+      if (!dirty[k] || room[k] >= want) continue;
+      Eigen::VectorXd q = path[k];
+      double clearance = room[k];
+      if (!push_off(q, clearance)) continue;
+      const double before = kept(path[k - 1], q);
+      if (!holds(before, along[k - 1])) continue;
+      const double after = kept(q, path[k + 1]);
+      if (!holds(after, along[k])) continue;
+      path[k] = q;
+      room[k] = clearance;
+      along[k - 1] = before;
+      along[k] = after;
+      changed[k - 1] = changed[k] = changed[k + 1] = 1;
+      ++pushed;
+    }
+    // A motion that comes closer between its ends than they do (up to the room): a waypoint
+    // inserted where it comes closest of nine samples, pushed.
+    std::vector<Eigen::VectorXd> split{path.front()};
+    std::vector<double> split_room{room.front()}, split_along;
+    std::vector<char> split_changed{changed.front()};
+    for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const bool examine = (dirty[k] || dirty[k + 1] || changed[k] || changed[k + 1]) && !options_.deadline.expired();
+      const double ends = std::min({room[k], room[k + 1], want});
+      if (examine && along[k] < ends - 0.1 * search_motion_.max_move) {
+        Eigen::VectorXd q;
+        double clearance = std::numeric_limits<double>::infinity();
+        for (int s = 1; s < 10; ++s) {
+          const Eigen::VectorXd sample = path[k] + (s / 10.0) * (path[k + 1] - path[k]);
+          const double c = obstacle_clearance(sample);
+          if (c < clearance) {
+            clearance = c;
+            q = sample;
+          }
+        }
+        if (push_off(q, clearance)) {
+          const double before = kept(path[k], q);
+          const double after = before > along[k] ? kept(q, path[k + 1]) : before;
+          if (std::min(before, after) > along[k] + 1e-9) {
+            split.push_back(q);
+            split_room.push_back(clearance);
+            split_along.push_back(before);
+            split_changed.back() = 1;
+            split_changed.push_back(1);
+            ++pushed;
+            split.push_back(path[k + 1]);
+            split_room.push_back(room[k + 1]);
+            split_along.push_back(after);
+            split_changed.push_back(1);
+            continue;
+          }
+        }
+      }
+      split.push_back(path[k + 1]);
+      split_room.push_back(room[k + 1]);
+      split_along.push_back(along[k]);
+      split_changed.push_back(changed[k + 1]);
+    }
+    path = std::move(split);
+    room = std::move(split_room);
+    along = std::move(split_along);
+    dirty = std::move(split_changed);
+    if (std::none_of(dirty.begin(), dirty.end(), [](char c) { return c != 0; })) break;
+  }
+  return pushed;
+}
+
+}  // namespace rrsim::detail
