@@ -122,10 +122,21 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
       Eigen::VectorXd q = path[k];
       double clearance = room[k];
       if (!push_off(q, clearance)) continue;
-      const double before = kept(path[k - 1], q);
-      if (!holds(before, along[k - 1])) continue;
-      const double after = kept(q, path[k + 1]);
-      if (!holds(after, along[k])) continue;
+      // Where a motion to the pushed waypoint is not proven or comes closer, half the push, and
+      // a quarter.
+      double before = 0.0, after = 0.0;
+      bool held = false;
+      for (int halving = 0; halving < 3 && !held; ++halving) {
+        if (halving > 0) {
+          q = 0.5 * (path[k] + q);
+          clearance = obstacle_clearance(q);
+          if (clearance <= room[k] || !valid(q)) break;
+        }
+        before = kept(path[k - 1], q);
+        after = holds(before, along[k - 1]) ? kept(q, path[k + 1]) : before;
+        held = holds(before, along[k - 1]) && holds(after, along[k]);
+      }
+      if (!held) continue;
       path[k] = q;
       room[k] = clearance;
       along[k - 1] = before;

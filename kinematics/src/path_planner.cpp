@@ -84,13 +84,15 @@ void raise_clearance(const Scene& scene, const PathOptions& options, detail::Pla
 /// by measure(), become the blended trajectory's samples. The blends are proven afresh; the other
 /// chords lie on the path's segments, so the path's proof holds for them, and its least clearance
 /// and configurations measured count with the blends'. Unchanged where some blend is not proven.
+constexpr double kBlendFloor = 0.5;
 void blend(const Scene& scene, const PathOptions& options, detail::Planner& planner, PathResult& result) {
   const auto started = Clock::now();
   BlendOptions blending = options.blending;
   blending.deadline = options.deadline;
+  const double floor = std::max(0.0, kBlendFloor * std::min(result.min_clearance - scene.solver.margin, options.free_clearance));
   const BlendedTrajectory blended = blend_corners(
       result.waypoints, options.timing,
-      [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run); }, blending);
+      [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run, floor); }, blending);
   if (!blended.proven) {
     result.blend_skipped = blended.expired ? "the time ran out while blending" : "a blend could not be proven";
     return;

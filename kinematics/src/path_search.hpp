@@ -171,9 +171,12 @@ class Planner {
   std::string last_problem() const { return last_problem_; }
   /// The valid motion proofs of the search, each in the direction of the final path.
   const SegmentProofs& proofs() const { return proofs_; }
-  /// certify_path() of `path` as the final check (measure()) runs it.
-  PathCertificate certify_final(const std::vector<Eigen::VectorXd>& path) {
-    return certify_path(scene_, ws_, path, options_.motion);
+  /// certify_path() of `path` as the final check (measure()) runs it, with `clearance` metres
+  /// above the margin asked (MotionOptions::clearance).
+  PathCertificate certify_final(const std::vector<Eigen::VectorXd>& path, double clearance = 0.0) {
+    MotionOptions motion = options_.motion;
+    motion.clearance = clearance;
+    return certify_path(scene_, ws_, path, motion);
   }
 
   /// Whether q keeps PathOptions::free_clearance above the margin from the obstacles (the
