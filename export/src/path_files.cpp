@@ -94,7 +94,8 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   out << "  min clearance " << path.min_clearance << " m measured at " << path.motion_samples
       << " configurations; the motion between them is proven to keep the margin of " << scene.solver.margin << " m\n";
   if (path.clearance_pushed > 0) {
-    out << "  " << path.clearance_pushed << " waypoints pushed off the obstacles where the path kept less than the "
+    out << "  " << path.clearance_pushed << (path.clearance_pushed == 1 ? " waypoint" : " waypoints")
+        << " pushed off the obstacles where the path kept less than the "
         << "free clearance asked: " << path.clearance_before_push << " m as planned\n";
   }
   if (!scene.meshes.empty()) out << "  min clearance to the meshes themselves " << path.mesh_clearance << " m\n";
