@@ -106,9 +106,11 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
   std::vector<double> room(path.size()), along(path.size() - 1);
   for (std::size_t k = 0; k < path.size(); ++k) room[k] = obstacle_clearance(path[k]);
   for (std::size_t k = 0; k + 1 < path.size(); ++k) along[k] = kept(path[k], path[k + 1]);
-  // A change must leave each motion it replaces keeping at least what that kept (or the room):
-  // the path's least clearance does not fall.
-  const auto holds = [&](double now, double before) { return now >= std::min(before, want) - 1e-12; };
+  // A change must leave each motion it replaces proven and keeping at least what that kept (or
+  // the room): the path's least clearance does not fall.
+  const auto holds = [&](double now, double before) {
+    return std::isfinite(now) && now >= std::min(before, want) - 1e-12;
+  };
   // dirty[k]: waypoint k or a neighbour changed in the last round (all at first); only there can
   // a push or a split that failed before succeed now.
   std::vector<char> dirty(path.size(), 1);
@@ -166,7 +168,7 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
         if (push_off(q, clearance)) {
           const double before = kept(path[k], q);
           const double after = before > along[k] ? kept(q, path[k + 1]) : before;
-          if (std::min(before, after) > along[k] + 1e-9) {
+          if (std::isfinite(std::min(before, after)) && std::min(before, after) > along[k] + 1e-9) {
             split.push_back(q);
             split_room.push_back(clearance);
             split_along.push_back(before);

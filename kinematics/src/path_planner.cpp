@@ -80,6 +80,24 @@ void raise_clearance(const Scene& scene, const PathOptions& options, detail::Pla
   result.clearance_before_push = before.min_clearance;
 }
 
+/// The wrist turned to PathOptions::hold_orientation along the path's waypoints where the motion
+/// stays proven (tool_orientation_hold.hpp), and what that achieved.
+void hold_orientation(const Scene& scene, const PathOptions& options, PathResult& result) {
+  OrientationHoldOptions hold_options;
+  hold_options.motion = options.motion;
+  hold_options.max_wrist_turn_per_metre = options.hold_wrist_turn_per_metre;
+  const OrientationHold hold = hold_tool_orientation(scene, result.waypoints, *options.hold_orientation, hold_options);
+  result.orientation_held = hold.held_count;
+  result.orientation_inner = hold.inner_count;
+  result.orientation_wrist_step = hold.wrist_step;
+  result.orientation_wrist_rate = hold.wrist_rate;
+  result.orientation_planned_wrist_rate = hold.planned_wrist_rate;
+  for (std::size_t k = 1; k + 1 < result.waypoints.size(); ++k) {
+    result.orientation_deviation += hold.deviation[k] / hold.inner_count;
+    result.orientation_planned_deviation += hold.planned_deviation[k] / hold.inner_count;
+  }
+}
+
 /// The path's time stamps passing its corners at speed (path_blending.hpp): its waypoints, proven
 /// by measure(), become the blended trajectory's samples. The blends are proven afresh; the other
 /// chords lie on the path's segments, so the path's proof holds for them, and its least clearance
@@ -212,21 +230,6 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       forward = planner.shortened(forward);
       if (forward.size() < planned) result.shortened_from = static_cast<int>(planned);
     }
-    if (options.hold_orientation) {
-      OrientationHoldOptions hold_options;
-      hold_options.motion = options.motion;
-      hold_options.max_wrist_turn_per_metre = options.hold_wrist_turn_per_metre;
-      const OrientationHold hold = hold_tool_orientation(scene, forward, *options.hold_orientation, hold_options);
-      result.orientation_held = hold.held_count;
-      result.orientation_inner = hold.inner_count;
-      result.orientation_wrist_step = hold.wrist_step;
-      result.orientation_wrist_rate = hold.wrist_rate;
-      result.orientation_planned_wrist_rate = hold.planned_wrist_rate;
-      for (std::size_t k = 1; k + 1 < forward.size(); ++k) {
-        result.orientation_deviation += hold.deviation[k] / hold.inner_count;
-        result.orientation_planned_deviation += hold.planned_deviation[k] / hold.inner_count;
-      }
-    }
     // Every path handed out has passed the exact validity test end to end, whatever built it.
     result.waypoints = forward;
     std::string problem = measure(scene, result, options.motion, planner.proofs());
@@ -238,6 +241,10 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     }
     if (problem.empty() && result.min_clearance < scene.solver.margin + options.free_clearance) {
       raise_clearance(scene, options, planner, result);
+    }
+    if (problem.empty() && options.hold_orientation) {
+      hold_orientation(scene, options, result);
+      problem = measure(scene, result, options.motion, planner.proofs());
     }
     result.status = PathStatus::found;
     result.t = time_parameterise(result.waypoints, options.timing);

@@ -105,7 +105,7 @@ struct PathOptions {
   /// validity alone. Then, by either method, where the planned path keeps less, its waypoints
   /// are pushed off the obstacles, and pushed ones inserted where a motion dips between its ends,
   /// each change kept only where its motions are proven and keep what those they replace kept
-  /// (PathResult::clearance_pushed); after the held orientation, which a push may bend slightly.
+  /// (PathResult::clearance_pushed); before the held orientation, which keeps that clearance too.
   /// 0: validity alone, the path as planned (it may graze an obstacle in free space).
   double free_clearance = 0.002;
   int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
