@@ -155,7 +155,7 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
       const bool examine = (dirty[k] || dirty[k + 1] || changed[k] || changed[k + 1]) && !options_.deadline.expired();
       const double ends = std::min({room[k], room[k + 1], want});
       if (examine && along[k] < ends - 0.1 * search_motion_.max_move) {
-        Eigen::VectorXd q;
+        Eigen::VectorXd q = 0.5 * (path[k] + path[k + 1]);
         double clearance = std::numeric_limits<double>::infinity();
         for (int s = 1; s < 10; ++s) {
           const Eigen::VectorXd sample = path[k] + (s / 10.0) * (path[k + 1] - path[k]);

@@ -133,8 +133,10 @@ struct PathOptions {
   MotionOptions motion;
   TimingLimits timing;
   /// The time stamps pass the corners at speed (path_blending.hpp): the path handed out is then
-  /// the blended trajectory's samples, every chord between them proven; false: the planned
-  /// waypoints themselves, the robot stopping at each (path_timing.hpp).
+  /// the blended trajectory's samples, every chord between them proven, each blend keeping half of
+  /// what the planned path keeps above the margin, up to half of free_clearance (a blend that
+  /// cuts its corner closer is passed slower); false: the planned waypoints themselves, the robot
+  /// stopping at each (path_timing.hpp).
   bool blend = true;
   BlendOptions blending;
   std::function<void(const std::string&)> progress;  ///< called about once a second while planning
