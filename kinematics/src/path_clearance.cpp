@@ -27,11 +27,6 @@ Vec3 distance_gradient(const Obstacle& obstacle, const Vec3& p) {
 
 }  // namespace
 
-double Planner::obstacle_clearance(const Eigen::VectorXd& q) {
-  return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false})
-      .min_clearance;
-}
-
 bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
   const Chain& chain = scene_.robot;
   const int n = chain.dof();
@@ -80,8 +75,10 @@ bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
     for (int halving = 0; halving < 3 && !improved; ++halving, dq *= 0.5) {
       Eigen::VectorXd trial = q + dq;
       clamp_limits(trial);
-      if (!valid(trial)) continue;
-      const double reached = obstacle_clearance(trial);
+      const ValidityReport report =
+          check_configuration(scene_, ws_, trial, {.require_goal = false, .require_passages = false, .meshes = false});
+      if (!report.valid) continue;
+      const double reached = report.min_clearance;
       if (reached > clearance + 1e-7) {
         q = trial;
         clearance = reached;
@@ -131,8 +128,8 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
       for (int halving = 0; halving < 3 && !held; ++halving) {
         if (halving > 0) {
           q = 0.5 * (path[k] + q);
-          clearance = obstacle_clearance(q);
-          if (clearance <= room[k] || !valid(q)) break;
+          clearance = obstacle_clearance(q);  // its validity: the proofs below test their ends in full
+          if (clearance <= room[k]) break;
         }
         before = kept(path[k - 1], q);
         after = holds(before, along[k - 1]) ? kept(q, path[k + 1]) : before;

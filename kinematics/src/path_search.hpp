@@ -182,10 +182,13 @@ class Planner {
   /// Whether q keeps PathOptions::free_clearance above the margin from the obstacles (the
   /// search's primitives); false when that is 0.
   bool has_room(const Eigen::VectorXd& q) {
-    if (options_.free_clearance <= 0.0) return false;
-    const ValidityReport report =
-        check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false});
-    return report.min_clearance >= scene_.solver.margin + options_.free_clearance;
+    return options_.free_clearance > 0.0 && obstacle_clearance(q) >= scene_.solver.margin + options_.free_clearance;
+  }
+
+  /// Least obstacle clearance at q (the search's primitives), metres.
+  double obstacle_clearance(const Eigen::VectorXd& q) {
+    return check_configuration(scene_, ws_, q, {.require_goal = false, .require_passages = false, .meshes = false})
+        .min_clearance;
   }
 
   /// The search's motion options, proving that room all along (MotionOptions::clearance).
@@ -202,8 +205,6 @@ class Planner {
  private:
   void report(const std::string& what);
 
-  /// Least obstacle clearance at q (the search's primitives), metres.
-  double obstacle_clearance(const Eigen::VectorXd& q);
   /// Moves q, whose least obstacle clearance is `clearance`, off the obstacles towards the room of
   /// PathOptions::free_clearance, keeping it valid; true when its clearance rose (updated).
   bool push_off(Eigen::VectorXd& q, double& clearance);
