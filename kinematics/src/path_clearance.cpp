@@ -47,12 +47,8 @@ bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
         const SegmentDistance closest = signed_distance(segment, obstacle);
         const Vec3 p = segment.a + closest.t * (segment.b - segment.a);
         const Vec3 normal = distance_gradient(obstacle, p);
-        Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n);
-        for (int j = 0; j < link; ++j) {
-          const std::size_t js = static_cast<std::size_t>(j);
-          row[j] = normal.dot(ws_.joint_axes[js].cross(p - ws_.points[js + 1]));
-        }
-        rows.push_back(row);
+        point_jacobian(link, p);
+        rows.push_back(normal.transpose() * jacobian_);
         short_by.push_back(aim - (closest.distance - chain.radius));
       }
     }

@@ -152,9 +152,10 @@ class Planner {
   /// Pushes the waypoints of `path` that keep less than PathOptions::free_clearance above the
   /// margin off the obstacles they are near (the least joint motion that moves each such pair out,
   /// push_off()), and inserts such a pushed waypoint where a motion comes closer between its ends
-  /// than they do. A change is kept only where both its motions are proven to keep what their
-  /// ends keep (up to that room), so the path's least clearance never falls; the start and the
-  /// goal stay. Returns how many waypoints were pushed or inserted (path_clearance.cpp).
+  /// than they do. A change is kept only where both its new motions are proven and each keeps at
+  /// least what the motion it replaces kept (or that room), so the path's least clearance never
+  /// falls; the start and the goal stay. Returns how many waypoints were pushed or inserted
+  /// (path_clearance.cpp).
   int raise_clearance(std::vector<Eigen::VectorXd>& path);
 
   std::string stuck() const { return stuck_; }
