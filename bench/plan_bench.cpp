@@ -20,7 +20,8 @@
 // of rrsim's pull-back path (one straight valid segment away, and a tenth of the way along), so
 // that zeros in the OMPL table are OMPL's and not the adapter's.
 // Generated scenes: plan_path(scene) (pull-back, default options) once on each of the feasible
-// scenes generate_feasible_scene(seed) gives for seeds 1..N (200; 50 with --quick), each with a
+// scenes generate_feasible_scene(seed) gives for seeds 1..N (200; 50 with --quick; robots of 10 to
+// 24 joints, --joints MIN MAX for others, up to the 40 and more of long snake arms), each with a
 // time budget (--generated-seconds, 20 s); a success is status found, which plan_path gives
 // only to a path that passes its own final motion proof (every segment by certify_motion, or
 // 1 mm samples against the meshes themselves; the goal configuration valid); a path that fails
@@ -92,6 +93,7 @@ struct Options {
   std::string write_generated;       ///< folder for the generated scenes' files; empty: none
   bool feed_check_all = false;       ///< the feed check on the planned generated scenes too
   double free_clearance = rrsim::PathOptions{}.free_clearance;  ///< of the generated scenes' plans
+  rrsim::GeneratorOptions generator;  ///< of the generated scenes (--joints sets their range of joints)
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -120,7 +122,18 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
                  "PathOptions::free_clearance of the generated scenes' plans, metres (default 0.002; 0: "
                  "validity alone, the paths as planned: no room kept while straightening, no waypoint pushed)")
       ->check(CLI::Range(0.0, 1.0));
+  std::vector<int> joints;
+  app.add_option("--joints", joints,
+                 "MIN MAX: the generated robots' joints, each count in MIN..MAX equally likely (default 10 24; "
+                 "8 to 64)")
+      ->expected(2)
+      ->check(CLI::Range(8, 64));
   app.parse(argc, argv);
+  if (!joints.empty()) {
+    if (joints[0] > joints[1]) throw CLI::ValidationError("--joints", "MIN must not exceed MAX");
+    o.generator.min_joints = joints[0];
+    o.generator.max_joints = joints[1];
+  }
   if (!o.generated_seeds.empty()) o.generated = static_cast<int>(o.generated_seeds.size());
   o.samples = !no_samples;
   if (o.quick && generated->count() == 0) o.generated = 50;
@@ -338,6 +351,7 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::vector<double> ms, blend_ms, clearance_mm, joint_length;
   std::map<std::string, std::vector<int>> failures;
   std::map<int, std::vector<int>> planned_by;  ///< PathResult::attempt -> the seeds it planned
+  std::multimap<double, int> under_1mm;        ///< least clearance (mm) under 1 mm -> the seed
   const auto section_started = Clock::now();
   std::vector<int> planned_seeds = opt.generated_seeds;
   for (int seed = 1; opt.generated_seeds.empty() && seed <= opt.generated; ++seed) planned_seeds.push_back(seed);
@@ -345,7 +359,7 @@ GeneratedNumbers run_generated(const Options& opt) {
     std::string failure;
     double took_ms = 0.0;
     try {
-      const rrsim::GeneratedScene generated = rrsim::generate_feasible_scene(static_cast<std::uint64_t>(seed));
+      const rrsim::GeneratedScene generated = rrsim::generate_feasible_scene(static_cast<std::uint64_t>(seed), opt.generator);
       if (!opt.write_generated.empty()) {
         std::filesystem::create_directories(opt.write_generated);
         rrsim::write_scene(std::filesystem::path(opt.write_generated) / ("seed" + std::to_string(seed) + ".yaml"),
@@ -366,6 +380,7 @@ GeneratedNumbers run_generated(const Options& opt) {
         numbers.slowed += result.slowed_corners;
         blend_ms.push_back(result.blend_us / 1000.0);
         clearance_mm.push_back(result.min_clearance * 1e3);
+        if (clearance_mm.back() < 1.0) under_1mm.emplace(clearance_mm.back(), seed);
         joint_length.push_back(result.joint_length);
         if (result.clearance_pushed > 0) numbers.before_push_mm.push_back(result.clearance_before_push * 1e3);
         if (opt.feed_check_all) {
@@ -403,11 +418,18 @@ GeneratedNumbers run_generated(const Options& opt) {
               "%d; the blended trajectory takes a median %.2f ms\n",
               numbers.blended, numbers.stops, numbers.corners, numbers.slowed, median(blend_ms));
   if (!clearance_mm.empty()) {
-    const auto under_1mm = std::count_if(clearance_mm.begin(), clearance_mm.end(), [](double c) { return c < 1.0; });
-    std::printf("  their least clearance: median %.2f mm, 10th percentile %.2f mm, lowest %.3f mm, %td under 1 mm; "
+    std::string close;
+    for (const auto& [mm, seed] : under_1mm) {
+      char item[48];
+      std::snprintf(item, sizeof item, "%s%d (%.2f mm)", close.empty() ? " [seeds " : ", ", seed, mm);
+      close += item;
+    }
+    if (!close.empty()) close += "]";
+    std::printf("  their least clearance: median %.2f mm, 10th percentile %.2f mm, lowest %.3f mm, %zu under 1 mm%s; "
                 "joint-space length: median %.2f rad\n",
                 median(clearance_mm), rrsim::bench::percentile(clearance_mm, 0.10),
-                *std::min_element(clearance_mm.begin(), clearance_mm.end()), under_1mm, median(joint_length));
+                *std::min_element(clearance_mm.begin(), clearance_mm.end()), under_1mm.size(), close.c_str(),
+                median(joint_length));
   }
   if (!numbers.before_push_mm.empty()) {
     const std::vector<double>& before = numbers.before_push_mm;
@@ -613,8 +635,10 @@ int main(int argc, char** argv) {
   if (opt.generated > 0) {
     const std::string seeds = opt.generated_seeds.empty() ? "seeds 1.." + std::to_string(opt.generated)
                                                           : std::to_string(opt.generated) + (opt.generated == 1 ? " seed given" : " seeds given");
-    std::printf("\n== 4. Generated feasible scenes with a start, %s, pull-back, %.3g s budget each, free clearance %.3g mm ==\n",
-                seeds.c_str(), opt.generated_seconds, 1e3 * opt.free_clearance);
+    std::printf("\n== 4. Generated feasible scenes with a start, %s, %d to %d joints, pull-back, %.3g s budget each, "
+                "free clearance %.3g mm ==\n",
+                seeds.c_str(), opt.generator.min_joints, opt.generator.max_joints, opt.generated_seconds,
+                1e3 * opt.free_clearance);
     std::fflush(stdout);
     const GeneratedNumbers generated = run_generated(opt);
     const double percent = generated.runs ? 100.0 * generated.success / generated.runs : 0.0;

@@ -3,7 +3,7 @@
 #include "rrsim/geometry/clearance.hpp"
 #include "rrsim/kinematics/forward_kinematics.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <cmath>
@@ -25,47 +25,112 @@ Vec3 distance_gradient(const Obstacle& obstacle, const Vec3& p) {
   return norm > 1e-9 ? Vec3(g / norm) : Vec3::Zero();
 }
 
+/// The least-norm dq with rows * dq >= lower, by Hildreth's dual coordinate ascent; false where
+/// its sweeps do not meet every row (they cannot all be met, or not within the sweeps).
+bool least_motion_meeting(const Eigen::MatrixXd& rows, const Eigen::VectorXd& lower, Eigen::VectorXd& dq) {
+  const Eigen::Index m = rows.rows();
+  dq = Eigen::VectorXd::Zero(rows.cols());
+  Eigen::VectorXd multiplier = Eigen::VectorXd::Zero(m);
+  const Eigen::VectorXd squared = rows.rowwise().squaredNorm();
+  for (int sweep = 0; sweep < 200; ++sweep) {
+    double change = 0.0;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      if (squared[i] < 1e-18) continue;
+      const double next = std::max(0.0, multiplier[i] + (lower[i] - rows.row(i).dot(dq)) / squared[i]);
+      const double step = next - multiplier[i];
+      dq += step * rows.row(i).transpose();
+      multiplier[i] = next;
+      change = std::max(change, std::abs(step) * std::sqrt(squared[i]));
+    }
+    if (change < 1e-10) break;
+  }
+  return (lower - rows * dq).maxCoeff() < 1e-8;
+}
+
 }  // namespace
 
 bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
   const Chain& chain = scene_.robot;
   const int n = chain.dof();
-  // Each link-obstacle pair below the room asked (and a little more, so that the step clears it)
-  // is a row: the distance's rate along the joints that move that link's closest point.
+  // Rows, for the linearised distances within kNear of the room asked (and a little more, so
+  // that the step clears it): each one's rate along the joints. Where a link is near an
+  // obstacle, one row at the closest point of each kPieces-th of it (a link that turns in an
+  // opening meets its rim elsewhere than where it is closest now); where two links are near each
+  // other, one at their closest points.
+  constexpr double kNear = 0.01;
+  constexpr int kPieces = 6;
   const double want = scene_.solver.margin + options_.free_clearance;
   const double aim = want + 0.25 * options_.free_clearance;
   const double before = clearance;
   for (int iteration = 0; iteration < 4 && clearance < want; ++iteration) {
     forward_kinematics(chain, ws_, q);
     std::vector<Eigen::RowVectorXd> rows;
-    std::vector<double> short_by;
+    std::vector<double> distance;
     for (int link = 1; link <= n; ++link) {
       const Segment segment = link_segment(ws_, link);
       for (const NamedObstacle& named : scene_.obstacles) {
         const Obstacle& obstacle = named.shape;
-        if (keeps_distance(segment, obstacle, aim + chain.radius)) continue;
-        const SegmentDistance closest = signed_distance(segment, obstacle);
-        const Vec3 p = segment.a + closest.t * (segment.b - segment.a);
-        const Vec3 normal = distance_gradient(obstacle, p);
-        point_jacobian(link, p);
-        rows.push_back(normal.transpose() * jacobian_);
-        short_by.push_back(aim - (closest.distance - chain.radius));
+        if (keeps_distance(segment, obstacle, aim + kNear + chain.radius)) continue;
+        for (int piece = 0; piece < kPieces; ++piece) {
+          const Vec3 from = segment.a + (piece / double(kPieces)) * (segment.b - segment.a);
+          const Vec3 to = segment.a + ((piece + 1) / double(kPieces)) * (segment.b - segment.a);
+          const SegmentDistance closest = signed_distance(Segment{from, to}, obstacle);
+          if (closest.distance - chain.radius >= aim + kNear) continue;
+          const Vec3 p = from + closest.t * (to - from);
+          point_jacobian(link, p);
+          rows.push_back(distance_gradient(obstacle, p).transpose() * jacobian_);
+          distance.push_back(closest.distance - chain.radius);
+        }
       }
     }
-    if (rows.empty()) break;
-    Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), n);
-    Eigen::VectorXd b(static_cast<Eigen::Index>(rows.size()));
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      J.row(static_cast<Eigen::Index>(r)) = rows[r];
-      b[static_cast<Eigen::Index>(r)] = short_by[r];
+    const std::size_t obstacle_rows = rows.size();
+    if (obstacle_rows == 0) break;
+    for (int i = 0; i <= n; ++i) {
+      for (int j = i + 2; j <= n; ++j) {
+        const Segment first = link_segment(ws_, i), second = link_segment(ws_, j);
+        const SegmentPairDistance pair = segment_segment_distance(first, second);
+        if (pair.distance - 2.0 * chain.radius >= aim + kNear) continue;
+        const Vec3 p = first.a + pair.s * (first.b - first.a), r = second.a + pair.t * (second.b - second.a);
+        if ((p - r).norm() < 1e-12) continue;
+        const Vec3 apart = (p - r).normalized();
+        point_jacobian(i, p);
+        Eigen::RowVectorXd row = apart.transpose() * jacobian_;
+        point_jacobian(j, r);
+        row -= apart.transpose() * jacobian_;
+        rows.push_back(row);
+        distance.push_back(pair.distance - 2.0 * chain.radius);
+      }
     }
-    // The least joint motion that moves each pair out by what it lacks (damped where pairs pull
-    // against each other), at most 0.05 rad on a joint.
-    Eigen::MatrixXd JJt = J * J.transpose();
-    JJt.diagonal().array() += 1e-6;
-    Eigen::VectorXd dq = J.transpose() * JJt.ldlt().solve(b);
+    Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), n);
+    for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = rows[r];
+    // The least joint motion that brings every obstacle row to `level` (those above it may come
+    // in to it) and keeps the link pairs from coming closer below the room: at the room aimed at
+    // where it can, else at the highest level it can, found by halving (the rows can pull against
+    // each other, where a link is wedged in an opening).
+    const auto lower_at = [&](double level) {
+      Eigen::VectorXd lower(static_cast<Eigen::Index>(rows.size()));
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        lower[static_cast<Eigen::Index>(r)] = r < obstacle_rows ? level - distance[r] : std::min(0.0, aim - distance[r]);
+      }
+      return lower;
+    };
+    Eigen::VectorXd dq;
+    if (!least_motion_meeting(J, lower_at(aim), dq)) {
+      double low = clearance, high = aim;
+      Eigen::VectorXd best = Eigen::VectorXd::Zero(n), trial;
+      for (int halving = 0; halving < 6; ++halving) {
+        const double level = 0.5 * (low + high);
+        if (least_motion_meeting(J, lower_at(level), trial)) {
+          low = level;
+          best = trial;
+        } else {
+          high = level;
+        }
+      }
+      dq = best;
+    }
     const double largest = dq.cwiseAbs().maxCoeff();
-    if (!std::isfinite(largest)) break;
+    if (!std::isfinite(largest) || largest == 0.0) break;
     if (largest > 0.05) dq *= 0.05 / largest;
     bool improved = false;
     for (int halving = 0; halving < 3 && !improved; ++halving, dq *= 0.5) {

@@ -150,8 +150,8 @@ class Planner {
   std::vector<Eigen::VectorXd> shortened(const std::vector<Eigen::VectorXd>& path);
 
   /// Pushes the waypoints of `path` that keep less than PathOptions::free_clearance above the
-  /// margin off the obstacles they are near (the least joint motion that moves each such pair out,
-  /// push_off()), and inserts such a pushed waypoint where a motion comes closer between its ends
+  /// margin off the obstacles they are near (the least joint motion that lifts the distances near
+  /// that room to it, push_off()), and inserts such a pushed waypoint where a motion comes closer between its ends
   /// than they do. A change is kept only where both its new motions are proven and each keeps at
   /// least what the motion it replaces kept (or that room), so the path's least clearance never
   /// falls; the start and the goal stay. Returns how many waypoints were pushed or inserted
@@ -207,7 +207,9 @@ class Planner {
   void report(const std::string& what);
 
   /// Moves q, whose least obstacle clearance is `clearance`, off the obstacles towards the room of
-  /// PathOptions::free_clearance, keeping it valid; true when its clearance rose (updated).
+  /// PathOptions::free_clearance, keeping it valid: steps of the least joint motion under which
+  /// every linearised link-obstacle distance near that room reaches it (or the highest level all
+  /// can reach) and no two links come closer below it. True when its clearance rose (updated).
   bool push_off(Eigen::VectorXd& q, double& clearance);
 
   void clamp_limits(Eigen::VectorXd& q) const {
