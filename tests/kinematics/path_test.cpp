@@ -388,7 +388,9 @@ TEST(PathPlanner, StraighteningTowardsTheStartKeepsItsRoom) {
 // half a millimetre more, valid by independent 1 mm samples; without the room asked nothing is
 // pushed and the path is the one planned. So is the pull-back's on generated seed 62, whose
 // straightening has no room to keep (its ends keep 1 mm) and dips to 0.13 mm between them
-// (without the room asked its straightening differs too, so only that nothing is pushed).
+// (without the room asked its straightening differs too, so only that nothing is pushed). There a
+// push that keeps the pairs near the room from coming in lifts the path to over 1.2 mm (pushes
+// whose rows were only the pairs too close left 0.94 mm, the others swinging into the wall).
 TEST(PathPlanner, PushingWaypointsOffTheObstaclesRaisesTheLeastClearance) {
   const auto expect_raised = [](const Scene& scene, PathOptions options, bool same_plan) {
     const PathResult raised = expect_valid_path(scene, options);
@@ -397,11 +399,12 @@ TEST(PathPlanner, PushingWaypointsOffTheObstaclesRaisesTheLeastClearance) {
     EXPECT_GT(raised.min_clearance, raised.clearance_before_push + 0.5e-3);
     options.free_clearance = 0.0;
     const PathResult planned = plan_path(scene, options);
-    ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
+    EXPECT_EQ(planned.status, PathStatus::found) << planned.failure;
     EXPECT_EQ(planned.clearance_pushed, 0);
-    if (same_plan) {
+    if (same_plan && planned.status == PathStatus::found) {
       EXPECT_EQ(planned.min_clearance, raised.clearance_before_push);
     }
+    return raised.min_clearance;
   };
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);
@@ -410,7 +413,8 @@ TEST(PathPlanner, PushingWaypointsOffTheObstaclesRaisesTheLeastClearance) {
     expect_raised(load_sample(name), options, true);
   }
   SCOPED_TRACE("generated seed 62");
-  expect_raised(generate_feasible_scene(62).scene, stopping_options(), false);
+  const Scene seed62 = generate_feasible_scene(62).scene;
+  EXPECT_GT(expect_raised(seed62, stopping_options(), false), seed62.solver.margin + 1.2e-3);
 }
 
 // The blended trajectory keeps half of what the planned path keeps above the margin (up to half
