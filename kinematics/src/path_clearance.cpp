@@ -59,6 +59,7 @@ bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
   // other, one at their closest points.
   constexpr double kNear = 0.01;
   constexpr int kPieces = 6;
+  constexpr double kMaxPointMove = 0.01;
   const double want = scene_.solver.margin + options_.free_clearance;
   const double aim = want + 0.25 * options_.free_clearance;
   const double before = clearance;
@@ -129,9 +130,16 @@ bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
       }
       dq = best;
     }
-    const double largest = dq.cwiseAbs().maxCoeff();
-    if (!std::isfinite(largest) || largest == 0.0) break;
-    if (largest > 0.05) dq *= 0.05 / largest;
+    // No point of the robot moves more than kMaxPointMove (the bound of motion_certificate.hpp,
+    // the levers from each joint to the tool tip): a longer step could pass a link through a
+    // thin wall between the two configurations, which no motion would then join.
+    double reach = 0.0, lever = chain.radius;
+    for (int j = n - 1; j >= 0; --j) {
+      lever += chain.lengths[static_cast<std::size_t>(j) + 1];
+      reach += std::abs(dq[j]) * lever;
+    }
+    if (!std::isfinite(reach) || reach == 0.0) break;
+    if (reach > kMaxPointMove) dq *= kMaxPointMove / reach;
     bool improved = false;
     for (int halving = 0; halving < 3 && !improved; ++halving, dq *= 0.5) {
       Eigen::VectorXd trial = q + dq;
@@ -169,6 +177,27 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
   const auto holds = [&](double now, double before) {
     return std::isfinite(now) && now >= std::min(before, want) - 1e-12;
   };
+  // The push from `origin` (whose clearance is origin_room) to q, or half or a quarter of it,
+  // where a motion from a to it or from it to b is not proven or keeps less than the motion it
+  // replaces (floor_a, floor_b: holds(), or, `gain`, more than them): true with q, its clearance
+  // and the two motions' where one does.
+  const auto settle = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& origin,
+                          double origin_room, double floor_a, double floor_b, bool gain, Eigen::VectorXd& q,
+                          double& clearance, double& before, double& after) {
+    const auto keeps = [&](double now, double floor) { return holds(now, floor) && (!gain || now > floor + 1e-9); };
+    for (int halving = 0; halving < 3; ++halving) {
+      if (halving > 0) {
+        q = 0.5 * (origin + q);
+        clearance = obstacle_clearance(q);  // its validity: the proofs below test their ends in full
+        if (clearance <= origin_room) return false;
+      }
+      before = kept(a, q);
+      if (!keeps(before, floor_a)) continue;
+      after = kept(q, b);
+      if (keeps(after, floor_b)) return true;
+    }
+    return false;
+  };
   // dirty[k]: waypoint k or a neighbour changed in the last round (all at first); only there can
   // a push or a split that failed before succeed now.
   std::vector<char> dirty(path.size(), 1);
@@ -181,21 +210,10 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
       if (!dirty[k] || room[k] >= want) continue;
       Eigen::VectorXd q = path[k];
       double clearance = room[k];
-      if (!push_off(q, clearance)) continue;
-      // Where a motion to the pushed waypoint is not proven or comes closer, half the push, and
-      // a quarter.
       double before = 0.0, after = 0.0;
-      bool held = false;
-      for (int halving = 0; halving < 3 && !held; ++halving) {
-        if (halving > 0) {
-          q = 0.5 * (path[k] + q);
-          clearance = obstacle_clearance(q);  // its validity: the proofs below test their ends in full
-          if (clearance <= room[k]) break;
-        }
-        before = kept(path[k - 1], q);
-        after = holds(before, along[k - 1]) ? kept(q, path[k + 1]) : before;
-        held = holds(before, along[k - 1]) && holds(after, along[k]);
-      }
+      const bool held = push_off(q, clearance) &&
+                        settle(path[k - 1], path[k + 1], path[k], room[k], along[k - 1], along[k], false, q, clearance,
+                               before, after);
       if (!held) continue;
       path[k] = q;
       room[k] = clearance;
@@ -223,22 +241,22 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
             q = sample;
           }
         }
-        if (push_off(q, clearance)) {
-          const double before = kept(path[k], q);
-          const double after = before > along[k] ? kept(q, path[k + 1]) : before;
-          if (std::isfinite(std::min(before, after)) && std::min(before, after) > along[k] + 1e-9) {
-            split.push_back(q);
-            split_room.push_back(clearance);
-            split_along.push_back(before);
-            split_changed.back() = 1;
-            split_changed.push_back(1);
-            ++pushed;
-            split.push_back(path[k + 1]);
-            split_room.push_back(room[k + 1]);
-            split_along.push_back(after);
-            split_changed.push_back(1);
-            continue;
-          }
+        const Eigen::VectorXd low = q;
+        const double low_room = clearance;
+        double before = 0.0, after = 0.0;
+        if (push_off(q, clearance) &&
+            settle(path[k], path[k + 1], low, low_room, along[k], along[k], true, q, clearance, before, after)) {
+          split.push_back(q);
+          split_room.push_back(clearance);
+          split_along.push_back(before);
+          split_changed.back() = 1;
+          split_changed.push_back(1);
+          ++pushed;
+          split.push_back(path[k + 1]);
+          split_room.push_back(room[k + 1]);
+          split_along.push_back(after);
+          split_changed.push_back(1);
+          continue;
         }
       }
       split.push_back(path[k + 1]);
