@@ -30,9 +30,10 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_supp
 # joints from several goals (110 s of the run's CPU under ASan), the same search code that
 # FeedCheck's other four tests drive there; and PathPlanner's test of the pull-back's last three
 # retries, which plans five generated scenes through ten attempts each (4.5 s of CPU in Release)
-# by the same code as the pull-back's other tests. And the checker tests' Python checker is not run again
+# by the same code as the pull-back's other tests; and its test of the pushes on a 25-joint arm (3 s
+# in Release; the pushes on the sample scenes and seed 62 run there too). And the checker tests' Python checker is not run again
 # on the sanitizer build's paths (RRSIM_TESTS_SKIP_CHECKER, tests/cli/path_passes_rrcheck.py):
 # rrsim plan still runs under the sanitizers, and the Release suite checks the same paths.
 export RRSIM_TESTS_SKIP_CHECKER=1
 ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow \
-  -E '^(FeedCheck\.(LooksAgainOnAFinerLatticeBeforeItBlocks|BlockedMeansFromEveryGoalThePlannerTries)|PathPlanner\.PullBackLetsTheBodyLagFurtherWhereNothingElsePasses)$'
+  -E '^(FeedCheck\.(LooksAgainOnAFinerLatticeBeforeItBlocks|BlockedMeansFromEveryGoalThePlannerTries)|PathPlanner\.(PullBackLetsTheBodyLagFurtherWhereNothingElsePasses|PushesOnALongArmKeepItsLinksOnTheirSideOfTheWalls))$'

@@ -417,6 +417,23 @@ TEST(PathPlanner, PushingWaypointsOffTheObstaclesRaisesTheLeastClearance) {
   EXPECT_GT(expect_raised(seed62, stopping_options(), false), seed62.solver.margin + 1.2e-3);
 }
 
+// On a long arm a push of 0.05 rad on each joint could carry a link through a thin wall: the
+// pushed waypoint was valid, no proven motion joined it, and the path kept what it had. Pushes now
+// move no robot point more than 1 cm: generated seed 103 of 25 to 40 joints (25 joints, three
+// thin holes, two pillars) keeps 0.71 mm stopping at its waypoints, from 0.10 mm as planned (0.30 mm when each push
+// took only the pairs too close as rows, 0.10 mm with all rows and the 0.05 rad bound).
+TEST(PathPlanner, PushesOnALongArmKeepItsLinksOnTheirSideOfTheWalls) {
+  GeneratorOptions long_arms;
+  long_arms.min_joints = 25;
+  long_arms.max_joints = 40;
+  const Scene scene = generate_feasible_scene(103, long_arms).scene;
+  ASSERT_EQ(scene.robot.dof(), 25);
+  const PathResult path = expect_valid_path(scene, stopping_options());
+  EXPECT_GT(path.clearance_pushed, 0);
+  EXPECT_LT(path.clearance_before_push, 0.2e-3);
+  EXPECT_GT(path.min_clearance, scene.solver.margin + 0.5e-3);
+}
+
 // The blended trajectory keeps half of what the planned path keeps above the margin (up to half
 // the free clearance): a blend that cuts its corner closer is passed slower. On generated seed
 // 142 the planned path keeps 2.26 mm; the blend where the tool comes out of wall1 came within
