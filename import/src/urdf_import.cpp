@@ -339,7 +339,12 @@ Chain parse_urdf(std::string_view xml, const std::filesystem::path& file, std::o
   {
     CapturedLog log;
     try {
-      model = urdf::parseURDF(std::string(xml));
+      // tinyxml (under urdfdom) steps over a UTF-8 character by its lead byte's length without
+      // looking for the end, so a file ending in a lead byte (or one before a NUL) is read up to
+      // three bytes past its terminator: those are padded with NULs, which it reads as the end.
+      std::string padded(xml);
+      padded.append(3, '\0');
+      model = urdf::parseURDF(padded);
     } catch (const std::exception& e) {
       reasons = e.what();
     }
