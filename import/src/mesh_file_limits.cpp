@@ -121,6 +121,11 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       Element e;
       std::string count;
       words >> e.name >> count;
+      // assimp 5.2 reads the count of an element it does not know by name (not vertex, face,
+      // tristrips, edge, material) from the start of its name: digits there become its count,
+      // unchecked, and it reserves that many entries.
+      if (!e.name.empty() && std::isdigit(static_cast<unsigned char>(e.name[0])))
+        return "PLY element name " + shown(e.name) + " starts with a digit (assimp would read it as the count)";
       if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 19)
         return "PLY element " + shown(e.name) + " has an unusable count " + shown(count);
       e.count = std::stoull(count);

@@ -387,6 +387,11 @@ TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
                           "property float y\nproperty float z\nelement face 10\nproperty list uchar int "
                           "vertex_indices\nend_header\n";
   EXPECT_NE(refusal(write("liar.ply", ply)).find("vertices"), std::string::npos);
+  // assimp reads the count of an element it does not know from its name's digits (found by fuzzing).
+  const std::string named = "ply\nformat ascii 1.0\nelement 99999999999999999999999999999999vertex 8\nproperty float x\n"
+                            "end_header\n0\n";
+  EXPECT_NE(refusal(write("named.ply", named)).find("PLY element name '99999999999999999999999999999999vertex' starts with a digit"),
+            std::string::npos);
   const std::string off = "OFF\n8 90000000 0\n0 0 0\n";
   EXPECT_NE(refusal(write("liar.off", off)).find("90000000"), std::string::npos);
   // assimp takes the counts from the words after the keyword, whatever they hold after their digits.
