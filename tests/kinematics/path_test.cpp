@@ -434,6 +434,18 @@ TEST(PathPlanner, PushesOnALongArmKeepItsLinksOnTheirSideOfTheWalls) {
   EXPECT_GT(path.min_clearance, scene.solver.margin + 0.5e-3);
 }
 
+// Where one link crosses a thin hole at a slant, the rows of its pieces are nearly parallel:
+// the least motion meeting them was found by coordinate ascent, which after its 200 sweeps still
+// fell short of them, so no push was made. Generated seed 914 (10 joints, L5 through the thin
+// hole 0.10 mm from its rim as planned, the goal itself 0.68 mm from it) kept 0.10 mm; the exact
+// least motion lifts it to within the goal's own clearance.
+TEST(PathPlanner, PushesLiftALinkCrossingAThinHoleAtASlant) {
+  const Scene scene = generate_feasible_scene(914).scene;
+  const PathResult path = expect_valid_path(scene, stopping_options());
+  EXPECT_LT(path.clearance_before_push, 0.2e-3);
+  EXPECT_GT(path.min_clearance, scene.solver.margin + 0.5e-3);
+}
+
 // The blended trajectory keeps half of what the planned path keeps above the margin (up to half
 // the free clearance): a blend that cuts its corner closer is passed slower. On generated seed
 // 142 the planned path keeps 2.26 mm; the blend where the tool comes out of wall1 came within
