@@ -72,6 +72,7 @@ void add_check(MotionCheck& total, const MotionCheck& part) {
     total.problem = part.problem;
   }
   total.valid = total.valid && part.valid;
+  if (part.min_clearance < total.min_clearance) total.min_clearance_t = part.min_clearance_t;
   total.min_clearance = std::min(total.min_clearance, part.min_clearance);
   total.mesh_clearance = std::min(total.mesh_clearance, part.mesh_clearance);
   total.samples += part.samples;
@@ -86,7 +87,9 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
     // Against meshes the sampled check, segment by segment.
     result.min_clearance = result.mesh_clearance = kInf;
     for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+      const double least = result.min_clearance;
       add_check(result, check_motion(scene, ws, path[k], path[k + 1], options));
+      if (result.min_clearance < least) certificate.min_segment = k;
       if (!result.valid) {
         certificate.segment = k;
         return certificate;
@@ -105,12 +108,19 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
     certificate.segment = segment;
     return certificate;
   };
+  // The least clearance measured so far, and where.
+  const auto measured = [&](double clearance, std::size_t segment, double t) {
+    if (clearance >= result.min_clearance) return;
+    result.min_clearance = clearance;
+    result.min_clearance_t = t;
+    certificate.min_segment = segment;
+  };
   // Both ends in full (limits, every pair); the waypoints between within the limits (the box of
   // limits is convex); the motion between is proven pair by pair.
   for (const std::size_t k : {std::size_t{0}, path.size() - 1}) {
     const ValidityReport end = check_configuration(scene, ws, path[k], end_validity);
     ++result.samples;
-    result.min_clearance = std::min(result.min_clearance, end.min_clearance);
+    measured(end.min_clearance, k == 0 ? 0 : k - 1, k == 0 ? 0.0 : 1.0);
     if (!end.valid) {
       return refuse(k == 0 ? 0 : k - 1, k == 0 ? 0.0 : 1.0, end.problems.empty() ? "not valid" : end.problems.front());
     }
@@ -165,7 +175,7 @@ PathCertificate certify_path(const Scene& scene, KinematicsWorkspace& ws, const 
         if (p.second < 0) {
           clearance = signed_distance(segment(p.first), scene.obstacles[p.obstacle].shape).distance - chain.radius;
           bound = margin;
-          result.min_clearance = std::min(result.min_clearance, clearance);
+          measured(clearance, k, t);
         } else {
           clearance = segment_segment_distance(segment(p.first), segment(p.second)).distance - diameter;
         }

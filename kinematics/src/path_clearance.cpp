@@ -209,9 +209,12 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
   const double want = scene_.solver.margin + options_.free_clearance;
   // The least clearance a motion's proof measured (-inf when it is not proven); the proofs are
   // kept, so the final check takes them again.
-  const auto kept = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const auto proof = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     const MotionCheck* known = proofs_.find(scene_, a, b, search_motion_);
-    const MotionCheck check = known ? *known : proofs_.certify(scene_, ws_, a, b, search_motion_);
+    return known ? *known : proofs_.certify(scene_, ws_, a, b, search_motion_);
+  };
+  const auto kept = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    const MotionCheck check = proof(a, b);
     return check.valid ? check.min_clearance : -std::numeric_limits<double>::infinity();
   };
   std::vector<double> room(path.size()), along(path.size() - 1);
@@ -268,7 +271,8 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
       ++pushed;
     }
     // A motion that comes closer between its ends than they do (up to the room): a waypoint
-    // inserted where it comes closest of nine samples, pushed.
+    // inserted where it comes closest of nine samples and the configuration where its proof
+    // measured its least clearance (a dip narrower than a tenth of the motion), pushed.
     std::vector<Eigen::VectorXd> split{path.front()};
     std::vector<double> split_room{room.front()}, split_along;
     std::vector<char> split_changed{changed.front()};
@@ -278,8 +282,11 @@ int Planner::raise_clearance(std::vector<Eigen::VectorXd>& path) {
       if (examine && along[k] < ends - 0.1 * search_motion_.max_move) {
         Eigen::VectorXd q = 0.5 * (path[k] + path[k + 1]);
         double clearance = std::numeric_limits<double>::infinity();
-        for (int s = 1; s < 10; ++s) {
-          const Eigen::VectorXd sample = path[k] + (s / 10.0) * (path[k + 1] - path[k]);
+        const double deepest = proof(path[k], path[k + 1]).min_clearance_t;
+        for (int s = 1; s < 11; ++s) {
+          const double t = s < 10 ? s / 10.0 : deepest;
+          if (s == 10 && (t <= 0.0 || t >= 1.0)) continue;
+          const Eigen::VectorXd sample = path[k] + t * (path[k + 1] - path[k]);
           const double c = obstacle_clearance(sample);
           if (c < clearance) {
             clearance = c;

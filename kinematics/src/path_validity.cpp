@@ -46,6 +46,7 @@ MotionCheck check_motion(const Scene& scene, KinematicsWorkspace& ws, const Eige
     q = qa + t * (qb - qa);
     const ValidityReport report = check_configuration(scene, ws, q, path_validity);
     ++result.samples;
+    if (report.min_clearance < result.min_clearance) result.min_clearance_t = t;
     result.min_clearance = std::min(result.min_clearance, report.min_clearance);
     result.mesh_clearance = std::min(result.mesh_clearance, report.mesh_clearance);
     if (!report.valid || report.min_clearance < scene.solver.margin + options.clearance) {

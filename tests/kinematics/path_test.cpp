@@ -486,6 +486,39 @@ TEST(PathPlanner, BlendedProofHoldsChordByChordAndWhole) {
   }
 }
 
+// A proof says where it measured its least clearance (MotionCheck::min_clearance_t, on
+// PathCertificate::min_segment of a polyline): the configuration there, measured again, has that
+// clearance (the sampled check, which measures every pair at each sample) or less (the proof,
+// which measures there only the pairs due). The pushes insert a waypoint there where a motion dips
+// between their samples.
+TEST(PathPlanner, ProofsSayWhereTheyMeasuredTheLeastClearance) {
+  const Scene scene = load_sample("paper14");
+  const PathResult path = plan_path(scene);
+  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+  KinematicsWorkspace ws(scene.robot);
+  const auto clearance_at = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double t) {
+    const ValidityOptions plain{.require_goal = false, .require_passages = false};
+    return check_configuration(scene, ws, a + t * (b - a), plain).min_clearance;
+  };
+  int inside = 0;
+  for (std::size_t k = 0; k + 1 < path.waypoints.size(); ++k) {
+    const Eigen::VectorXd& a = path.waypoints[k];
+    const Eigen::VectorXd& b = path.waypoints[k + 1];
+    const MotionCheck proof = certify_motion(scene, ws, a, b), sampled = check_motion(scene, ws, a, b);
+    ASSERT_TRUE(proof.valid && sampled.valid) << proof.problem << sampled.problem;
+    EXPECT_LE(clearance_at(a, b, proof.min_clearance_t), proof.min_clearance + 1e-12) << "segment " << k;
+    EXPECT_NEAR(clearance_at(a, b, sampled.min_clearance_t), sampled.min_clearance, 1e-12) << "segment " << k;
+    inside += proof.min_clearance_t > 0.0 && proof.min_clearance_t < 1.0;
+  }
+  EXPECT_GT(inside, 0);
+  const PathCertificate whole = certify_path(scene, ws, path.waypoints);
+  ASSERT_TRUE(whole.check.valid) << whole.check.problem;
+  ASSERT_LT(whole.min_segment + 1, path.waypoints.size());
+  EXPECT_LE(clearance_at(path.waypoints[whole.min_segment], path.waypoints[whole.min_segment + 1],
+                         whole.check.min_clearance_t),
+            whole.check.min_clearance + 1e-12);
+}
+
 // Shortening (PathOptions::shorten) on the paper's scenes: the path keeps its ends and stays valid
 // by independent 1 mm samples, with under half the waypoints, no less clearance than the path it
 // shortens, less joint-space length and a shorter duration; the waypoints it keeps are the planned

@@ -28,11 +28,13 @@ namespace rrsim {
 /// The first failing part's t and problem are kept.
 void add_check(MotionCheck& total, const MotionCheck& part);
 
-/// What certify_path() found: the check over the whole polyline, and the segment (k: path[k] ->
-/// path[k + 1]) on which the first failure lies, invalid_t being within that segment.
+/// What certify_path() found: the check over the whole polyline, the segment (k: path[k] ->
+/// path[k + 1]) on which the first failure lies, invalid_t being within that segment, and the one
+/// on which the least clearance was measured (at its min_clearance_t).
 struct PathCertificate {
   MotionCheck check;
   std::size_t segment = 0;
+  std::size_t min_segment = 0;
 };
 
 /// Proves or refutes the motion along the polyline path[0] -> path[1] -> ... (at least two

@@ -29,6 +29,7 @@ struct MotionCheck {
   double invalid_t = 1.0;     ///< the first sampled t that failed (1 when valid)
   std::string problem{};      ///< that sample's first problem, empty when valid
   double min_clearance = 0.0; ///< smallest obstacle clearance over the samples checked, metres
+  double min_clearance_t = 0.0; ///< the t at which it was measured (on segment min_segment of a path)
   double mesh_clearance = 0.0; ///< smallest clearance to the mesh obstacles themselves (+inf when none)
   int samples = 0;
 };
