@@ -319,6 +319,19 @@ struct GeneratedNumbers {
 
 /// A failure's reason with its numbers masked, so that alike failures group together (without
 /// which goal it describes).
+/// The first 12 items joined by `comma`, then `comma` and "..." where there are more.
+std::string first_twelve(const std::vector<std::string>& items, const std::string& comma = ",") {
+  std::string list;
+  for (std::size_t k = 0; k < items.size() && k < 12; ++k) list += (k ? comma : "") + items[k];
+  return items.size() > 12 ? list + comma + "..." : list;
+}
+
+std::vector<std::string> as_text(const std::vector<int>& seeds) {
+  std::vector<std::string> text;
+  for (const int seed : seeds) text.push_back(std::to_string(seed));
+  return text;
+}
+
 std::string reason_key(const std::string& failure) {
   std::string key = failure.substr(0, failure.find(rrsim::kGoalsTried));
   static const std::regex number(R"([-+]?[0-9]+(\.[0-9]+)?(e[-+]?[0-9]+)?)");
@@ -418,13 +431,13 @@ GeneratedNumbers run_generated(const Options& opt) {
               "%d; the blended trajectory takes a median %.2f ms\n",
               numbers.blended, numbers.stops, numbers.corners, numbers.slowed, median(blend_ms));
   if (!clearance_mm.empty()) {
-    std::string close;
+    std::vector<std::string> items;
     for (const auto& [mm, seed] : under_1mm) {
       char item[48];
-      std::snprintf(item, sizeof item, "%s%d (%.2f mm)", close.empty() ? " [seeds " : ", ", seed, mm);
-      close += item;
+      std::snprintf(item, sizeof item, "%d (%.2f mm)", seed, mm);
+      items.emplace_back(item);
     }
-    if (!close.empty()) close += "]";
+    const std::string close = items.empty() ? "" :  " [seeds " + first_twelve(items, ", ") + "]";
     std::printf("  their least clearance: median %.2f mm, 10th percentile %.2f mm, lowest %.3f mm, %zu under 1 mm%s; "
                 "joint-space length: median %.2f rad\n",
                 median(clearance_mm), rrsim::bench::percentile(clearance_mm, 0.10),
@@ -440,19 +453,14 @@ GeneratedNumbers run_generated(const Options& opt) {
   }
   std::printf("  the attempt on its goal that planned each (PathResult::attempt):");
   for (const auto& [attempt, seeds] : planned_by) {
-    std::string list;
-    for (std::size_t k = 0; attempt > 0 && k < seeds.size() && k < 12; ++k) list += (k ? "," : " [seeds ") + std::to_string(seeds[k]);
-    if (!list.empty()) list += seeds.size() > 12 ? ",...]" : "]";
+    const std::string list = attempt > 0 && !seeds.empty() ? " [seeds " + first_twelve(as_text(seeds)) + "]" : "";
     std::printf(" %s %zu%s;", attempt == 0 ? "first" : ("#" + std::to_string(attempt)).c_str(), seeds.size(), list.c_str());
   }
   std::printf("\n");
   std::vector<std::pair<std::string, std::vector<int>>> grouped(failures.begin(), failures.end());
   std::sort(grouped.begin(), grouped.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
   for (const auto& [reason, seeds] : grouped) {
-    std::string list;
-    for (std::size_t k = 0; k < seeds.size() && k < 12; ++k) list += (k ? "," : "") + std::to_string(seeds[k]);
-    if (seeds.size() > 12) list += ",...";
-    std::printf("  %3zu x %s [seeds %s]\n", seeds.size(), reason.c_str(), list.c_str());
+    std::printf("  %3zu x %s [seeds %s]\n", seeds.size(), reason.c_str(), first_twelve(as_text(seeds)).c_str());
   }
   if (opt.feed_check_all) {
     std::printf("  feed check on the planned scenes: %d of %d blocked (a path was found there, so each would be a false "

@@ -112,7 +112,11 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   } else if (path.attempt > 0) {
     out << "  found by the middle configurations after every attempt of the pull-back was stuck\n";
   }
-  if (path.goal_extra_clearance > 0.0) {
+  if (path.goal_extra_clearance > 0.0 && path.replaced_path_clearance >= 0.0) {
+    out << "  to the goal solved again keeping " << 1000.0 * path.goal_extra_clearance
+        << " mm more clearance than the margin: the path found before came closest at or near its goal, "
+        << path.replaced_path_clearance << " m\n";
+  } else if (path.goal_extra_clearance > 0.0) {
     out << "  to the goal solved again keeping " << 1000.0 * path.goal_extra_clearance
         << " mm more clearance than the margin: no path came back from the scene's own goal solutions\n";
   }

@@ -1,6 +1,7 @@
 #include "rrsim/kinematics/path_planner.hpp"
 
 #include "rrsim/kinematics/ik_solver.hpp"
+#include "rrsim/kinematics/validity.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -48,6 +49,17 @@ bool add_goals(const Scene& scene, const PathOptions& options, double extra, Pat
   return !goals.goals.empty();
 }
 
+/// Whether the path found keeps less than the free clearance and its goal, which the pushes do not
+/// move, is (within a quarter of the free clearance) its closest point.
+bool goal_is_closest(const Scene& scene, const PathResult& path, const PathOptions& options) {
+  const double want = scene.solver.margin + options.free_clearance;
+  if (options.free_clearance <= 0.0 || path.min_clearance >= want || path.waypoints.empty()) return false;
+  KinematicsWorkspace ws(scene.robot);
+  const ValidityOptions plain{.require_goal = false, .require_passages = false, .meshes = false};
+  const double goal = check_configuration(scene, ws, path.waypoints.back(), plain).min_clearance;
+  return goal < want && goal <= path.min_clearance + 0.25 * options.free_clearance;
+}
+
 }  // namespace
 
 PathGoals path_goals(const Scene& scene, const PathOptions& options) {
@@ -67,12 +79,17 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   // The goals of path_goals(), each level solved only where no goal before it is reached (a goal
   // that hugs an obstacle may leave the arm no room to come back). Where none is, the failure
   // reported is the goal's that the method came back furthest from (PathResult::stuck_retraction).
+  // A path found that keeps less than the free clearance, closest at or near its goal (which no
+  // push moves: goal_is_closest()), is kept while the next levels' goals are tried for one that
+  // plans with more clearance: the first that does replaces it.
   PathGoals goals;
   std::size_t tried = 0, described = 0;
   bool stop = false;
   for (const double extra : goal_levels(options)) {
     if (stop) break;
+    const bool found = result.status == PathStatus::found;
     if (!add_goals(scene, options, extra, goals)) {
+      if (found) break;
       if (goals.expired) {
         result.status = PathStatus::expired;
         result.failure = goals.failure;
@@ -85,10 +102,24 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
     for (; tried < goals.goals.size() && !stop; ++tried) {
       PathResult attempt = plan_path(scene, goals.goals[tried].q, options);
       attempt.goal_extra_clearance = goals.goals[tried].extra_clearance;
+      if (found) {
+        stop = attempt.status == PathStatus::expired;
+        if (attempt.status == PathStatus::found && attempt.min_clearance > result.min_clearance) {
+          attempt.replaced_path_clearance = result.min_clearance;
+          result = std::move(attempt);
+          described = tried;
+          stop = true;
+        }
+        continue;
+      }
       stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
       if (tried == 0 || stop || came_back_further(attempt, result)) {
         result = std::move(attempt);
         described = tried;
+      }
+      if (result.status == PathStatus::found && goal_is_closest(scene, result, options)) {
+        stop = false;
+        tried = goals.goals.size() - 1;  // on to the next level's goals
       }
     }
   }

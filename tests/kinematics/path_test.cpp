@@ -438,12 +438,39 @@ TEST(PathPlanner, PushesOnALongArmKeepItsLinksOnTheirSideOfTheWalls) {
 // the least motion meeting them was found by coordinate ascent, which after its 200 sweeps still
 // fell short of them, so no push was made. Generated seed 914 (10 joints, L5 through the thin
 // hole 0.10 mm from its rim as planned, the goal itself 0.68 mm from it) kept 0.10 mm; the exact
-// least motion lifts it to within the goal's own clearance.
+// least motion lifts it to within the goal's own clearance (the scene's own goals only: below,
+// a goal with room replaces it).
 TEST(PathPlanner, PushesLiftALinkCrossingAThinHoleAtASlant) {
   const Scene scene = generate_feasible_scene(914).scene;
-  const PathResult path = expect_valid_path(scene, stopping_options());
+  PathOptions own_goals = stopping_options();
+  own_goals.extra_goal_clearances.clear();
+  const PathResult path = expect_valid_path(scene, own_goals);
   EXPECT_LT(path.clearance_before_push, 0.2e-3);
   EXPECT_GT(path.min_clearance, scene.solver.margin + 0.5e-3);
+}
+
+// The pushes move no goal: where a path comes closest at its goal, under the free clearance, the
+// goal solved again with room is tried, and its path replaces the first where it keeps more.
+// Generated seed 1015: the scene's own goal keeps 0.19 mm from wall3 (L12), and so does its path;
+// the goal solved keeping 6 mm more gives a path that keeps more than 1.5 mm.
+TEST(PathPlanner, GoalWithRoomReplacesAPathThatComesClosestAtItsGoal) {
+  const Scene scene = generate_feasible_scene(1015).scene;
+  PathOptions own_goals = stopping_options();
+  own_goals.extra_goal_clearances.clear();
+  const PathResult own = expect_valid_path(scene, own_goals);
+  EXPECT_LT(own.min_clearance, scene.solver.margin + 0.5e-3);
+  EXPECT_EQ(own.goal_extra_clearance, 0.0);
+  EXPECT_EQ(own.replaced_path_clearance, -1.0);
+  const PathResult roomier = expect_valid_path(scene, stopping_options());
+  EXPECT_GT(roomier.goal_extra_clearance, 0.0);
+  EXPECT_EQ(roomier.replaced_path_clearance, own.min_clearance);
+  EXPECT_GT(roomier.min_clearance, scene.solver.margin + 1.5e-3);
+  // With no free clearance asked, nothing is replaced.
+  PathOptions validity_alone = stopping_options();
+  validity_alone.free_clearance = 0.0;
+  const PathResult plain = plan_path(scene, validity_alone);
+  EXPECT_EQ(plain.status, PathStatus::found) << plain.failure;
+  EXPECT_EQ(plain.goal_extra_clearance, 0.0);
 }
 
 // The blended trajectory keeps half of what the planned path keeps above the margin (up to half

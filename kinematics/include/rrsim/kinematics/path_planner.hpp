@@ -49,7 +49,10 @@
 ///   solution, the goal is solved again keeping more clearance from every obstacle than the
 ///   scene's margin asks, each amount in turn, and each new solution is tried as above. A goal
 ///   that hugs an obstacle (the IK keeps only the margin) can leave the arm no room to slide
-///   back past it; the same pose with the body a centimetre off the pillar often can.
+///   back past it; the same pose with the body a centimetre off the pillar often can. Where a
+///   path is found but keeps less than the free clearance, closest at or near its goal (which no
+///   push moves), the goals with room are tried too, and the first path that keeps more
+///   replaces it (PathResult::replaced_path_clearance).
 /// - Time stamps (PathOptions::blend, the default): the planned waypoints become a trajectory that
 ///   passes the corners at speed (path_blending.hpp), handed out as its samples, every chord between
 ///   them proven; the held orientation's and the pulling joint's statistics are of the planned
@@ -189,6 +192,10 @@ struct PathResult {
   /// describes, the one that came back furthest (0..R).
   int attempt = 0;
   double goal_extra_clearance = 0.0;      ///< metres beyond the scene's margin the goal was solved with (PathOptions::extra_goal_clearances; 0: the scene's own)
+  /// Where a path to an earlier goal was found but came closest at that goal (under the free
+  /// clearance) and this goal's path keeps more: the least clearance of the path it replaced,
+  /// metres; -1 where it replaced none.
+  double replaced_path_clearance = -1.0;
   std::string failure;                    ///< when not found: where it got stuck (expired: what it was doing)
   /// When no path was found, on the goal that `failure` describes (of the goals tried and their
   /// attempts, the one the method came back furthest from; `attempt`): the way back from that goal,
