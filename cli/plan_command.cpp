@@ -211,7 +211,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "metres above the scene's margin the arm keeps from the obstacles where it has that room: "
                    "proven as it straightens from the retracted configuration towards the start, and any "
                    "planned waypoint that keeps less is pushed off the obstacles where that raises the path's "
-                   "clearance (default 0.002; 0: validity alone, the path as planned)")
+                   "clearance, and where the path comes closest at or near its goal, the goal solved again with "
+                   "more room is tried (default 0.002; 0: validity alone, the path as planned)")
       ->check(CLI::Range(0.0, 1.0));
   plan->add_option("--pull-joint", options->pull_joint,
                    "joint J (before the first wall) that pulls the arm back first, as in the paper, or auto (each one "
