@@ -336,6 +336,13 @@ PathOptions stopping_options() {
 /// The path of `scene` as planned (stopping_options()).
 PathResult plan_stopping(const Scene& scene) { return plan_path(scene, stopping_options()); }
 
+/// stopping_options() to the scene's own goal solutions only (no goals with room).
+PathOptions stopping_at_own_goals() {
+  PathOptions options = stopping_options();
+  options.extra_goal_clearances.clear();
+  return options;
+}
+
 // The final proof may take a segment's proof from the search (the very same certify_motion call):
 // what it reports must be what certify_motion of every segment, made afresh, reports. (The planned
 // waypoints; a blended trajectory's proof is made afresh on its samples: the test below.)
@@ -442,9 +449,7 @@ TEST(PathPlanner, PushesOnALongArmKeepItsLinksOnTheirSideOfTheWalls) {
 // a goal with room replaces it).
 TEST(PathPlanner, PushesLiftALinkCrossingAThinHoleAtASlant) {
   const Scene scene = generate_feasible_scene(914).scene;
-  PathOptions own_goals = stopping_options();
-  own_goals.extra_goal_clearances.clear();
-  const PathResult path = expect_valid_path(scene, own_goals);
+  const PathResult path = expect_valid_path(scene, stopping_at_own_goals());
   EXPECT_LT(path.clearance_before_push, 0.2e-3);
   EXPECT_GT(path.min_clearance, scene.solver.margin + 0.5e-3);
 }
@@ -455,9 +460,7 @@ TEST(PathPlanner, PushesLiftALinkCrossingAThinHoleAtASlant) {
 // the goal solved keeping 6 mm more gives a path that keeps more than 1.5 mm.
 TEST(PathPlanner, GoalWithRoomReplacesAPathThatComesClosestAtItsGoal) {
   const Scene scene = generate_feasible_scene(1015).scene;
-  PathOptions own_goals = stopping_options();
-  own_goals.extra_goal_clearances.clear();
-  const PathResult own = expect_valid_path(scene, own_goals);
+  const PathResult own = expect_valid_path(scene, stopping_at_own_goals());
   EXPECT_LT(own.min_clearance, scene.solver.margin + 0.5e-3);
   EXPECT_EQ(own.goal_extra_clearance, 0.0);
   EXPECT_EQ(own.replaced_path_clearance, -1.0);
