@@ -41,6 +41,10 @@ bool least_motion_meeting(const Eigen::MatrixXd& rows, const Eigen::VectorXd& lo
   Eigen::VectorXd multiplier = Eigen::VectorXd::Zero(m);
   std::vector<char> active(static_cast<std::size_t>(m), 0);
   const int steps = 3 * static_cast<int>(m) + 10;
+  std::vector<Eigen::Index> set;  // the active rows, in order
+  Eigen::MatrixXd g;
+  Eigen::VectorXd b;
+  set.reserve(static_cast<std::size_t>(m));
   for (int outer = 0; outer < steps; ++outer) {
     // The row most short of its bound joins the active set.
     const Eigen::VectorXd short_by = lower - gram * multiplier;
@@ -57,13 +61,13 @@ bool least_motion_meeting(const Eigen::MatrixXd& rows, const Eigen::VectorXd& lo
     for (int inner = 0; inner < steps; ++inner) {
       // The active rows met exactly; where that needs a negative multiplier, the way there is
       // followed only until the first multiplier reaches zero, and that row leaves.
-      std::vector<Eigen::Index> set;
+      set.clear();
       for (Eigen::Index i = 0; i < m; ++i) {
         if (active[static_cast<std::size_t>(i)]) set.push_back(i);
       }
       const auto k = static_cast<Eigen::Index>(set.size());
-      Eigen::MatrixXd g(k, k);
-      Eigen::VectorXd b(k);
+      g.resize(k, k);
+      b.resize(k);
       for (Eigen::Index r = 0; r < k; ++r) {
         b[r] = lower[set[static_cast<std::size_t>(r)]];
         for (Eigen::Index c = 0; c < k; ++c) g(r, c) = gram(set[static_cast<std::size_t>(r)], set[static_cast<std::size_t>(c)]);
@@ -175,14 +179,10 @@ bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
       }
       dq = best;
     }
-    // No point of the robot moves more than kMaxPointMove (the bound of motion_certificate.hpp,
-    // the levers from each joint to the tool tip): a longer step could pass a link through a
-    // thin wall between the two configurations, which no motion would then join.
-    double reach = 0.0, lever = chain.radius;
-    for (int j = n - 1; j >= 0; --j) {
-      lever += chain.lengths[static_cast<std::size_t>(j) + 1];
-      reach += std::abs(dq[j]) * lever;
-    }
+    // No point of the robot moves more than kMaxPointMove (motion_bound(), the motion proof's
+    // bound: each joint's turn times its lever to the tool tip): a longer step could pass a link
+    // through a thin wall between the two configurations, which no motion would then join.
+    const double reach = motion_bound(levers_, Eigen::VectorXd::Zero(n), dq);
     if (!std::isfinite(reach) || reach == 0.0) break;
     if (reach > kMaxPointMove) dq *= kMaxPointMove / reach;
     bool improved = false;
