@@ -116,6 +116,10 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
     out << "  to the goal solved again keeping " << 1000.0 * path.goal_extra_clearance
         << " mm more clearance than the margin: the path found before came closest at or near its goal, "
         << path.replaced_path_clearance << " m\n";
+  } else if (path.goal_extra_clearance > 0.0 && path.attempt == 0 && path.method == "pull-back") {
+    out << "  to the goal solved again keeping " << 1000.0 * path.goal_extra_clearance
+        << " mm more clearance than the margin: the pull-back's first attempt came back from none of the scene's own goal "
+           "solutions (nor from those with less room)\n";
   } else if (path.goal_extra_clearance > 0.0) {
     out << "  to the goal solved again keeping " << 1000.0 * path.goal_extra_clearance
         << " mm more clearance than the margin: no path came back from the scene's own goal solutions\n";

@@ -77,51 +77,86 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   PathResult result;
   result.method = to_string(options.method);
   // The goals of path_goals(), each level solved only where no goal before it is reached (a goal
-  // that hugs an obstacle may leave the arm no room to come back). Where none is, the failure
-  // reported is the goal's that the method came back furthest from (PathResult::stuck_retraction).
-  // A path found that keeps less than the free clearance, closest at or near its goal (which no
-  // push moves: goal_is_closest()), is kept while the next levels' goals are tried for one that
-  // plans with more clearance: the first that does replaces it.
+  // that hugs an obstacle may leave the arm no room to come back). The pull-back goes over them
+  // twice: first its first attempt on each (cheap, and where it plans at all mostly enough), then,
+  // where none plans, its retries and the middle configurations on each (a second or more per
+  // goal on a long arm: generated seed 141 of 25..40 joints fails its own goals and those with 6
+  // and 10 mm of room by every attempt, 10 to 15 s each, and plans from the first with 15 mm by
+  // its first). Where no goal is reached, the failure reported is the goal's that the method came
+  // back furthest from (PathResult::stuck_retraction). A path found that keeps less than the free
+  // clearance, closest at or near its goal (which no push moves: goal_is_closest()), is kept while
+  // the next levels' goals are tried for one that plans with more clearance: the first that does
+  // replaces it.
+  const std::vector<double> levels = goal_levels(options);
   PathGoals goals;
+  std::vector<std::size_t> level_of;  // of each goal, its index in `levels`
+  std::size_t solved_levels = 0;
+  bool unsolvable = false;  // a level's IK ran out of time, or the scene's own found no goal
+  // Makes goal i available, solving the levels up to it; false when there is no goal i.
+  const auto have_goal = [&](std::size_t i) {
+    while (i >= goals.goals.size() && !unsolvable && solved_levels < levels.size()) {
+      unsolvable = !add_goals(scene, options, levels[solved_levels], goals);
+      level_of.resize(goals.goals.size(), solved_levels);
+      ++solved_levels;
+    }
+    return i < goals.goals.size();
+  };
+  const bool two_passes = options.method == PathMethod::pull_back && (options.retry || options.fallback_to_waypoints);
+  PathOptions first_only = options;
+  first_only.retry = false;
+  first_only.fallback_to_waypoints = false;
+  std::vector<PathResult> firsts;  // of the first pass, each goal's first attempt
+  // Goal i planned: by its first attempt alone, or in full (after its first attempt where the first
+  // pass made it).
+  const auto attempt_on = [&](std::size_t i, bool first_attempt) {
+    PathResult attempt = first_attempt      ? plan_path(scene, goals.goals[i].q, first_only)
+                         : i < firsts.size() ? plan_path_after_first(scene, goals.goals[i].q, options, std::move(firsts[i]))
+                                             : plan_path(scene, goals.goals[i].q, options);
+    attempt.goal_extra_clearance = goals.goals[i].extra_clearance;
+    return attempt;
+  };
   std::size_t tried = 0, described = 0;
   bool stop = false;
-  for (const double extra : goal_levels(options)) {
-    if (stop) break;
-    const bool found = result.status == PathStatus::found;
-    if (!add_goals(scene, options, extra, goals)) {
-      if (found) break;
-      if (goals.expired) {
-        result.status = PathStatus::expired;
-        result.failure = goals.failure;
-      } else if (goals.goals.empty()) {
-        result.status = PathStatus::no_goal;
-        result.failure = "no goal solution: " + goals.failure;
-      }
-      break;
-    }
-    for (; tried < goals.goals.size() && !stop; ++tried) {
-      PathResult attempt = plan_path(scene, goals.goals[tried].q, options);
-      attempt.goal_extra_clearance = goals.goals[tried].extra_clearance;
-      if (found) {
-        stop = attempt.status == PathStatus::expired;
-        if (attempt.status == PathStatus::found && attempt.min_clearance > result.min_clearance) {
-          attempt.replaced_path_clearance = result.min_clearance;
-          result = std::move(attempt);
-          described = tried;
-          stop = true;
-        }
-        continue;
-      }
+  for (int pass = two_passes ? 0 : 1; pass < 2 && !stop; ++pass) {
+    // The second pass's attempts include the first's: its failures are the ones to report.
+    for (std::size_t i = 0; !stop && have_goal(i); ++i) {
+      PathResult attempt = attempt_on(i, pass == 0);
+      if (pass == 0) firsts.push_back(attempt);
       stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
-      if (tried == 0 || stop || came_back_further(attempt, result)) {
+      if (i == 0 || stop || came_back_further(attempt, result)) {
         result = std::move(attempt);
-        described = tried;
+        described = i;
       }
-      if (result.status == PathStatus::found && goal_is_closest(scene, result, options)) {
-        stop = false;
-        tried = goals.goals.size() - 1;  // on to the next level's goals
+      tried = std::max(tried, i + 1);
+    }
+  }
+  if (result.status == PathStatus::found && goal_is_closest(scene, result, options)) {
+    // On to the next levels' goals, each in full, for a path that keeps more.
+    const std::size_t found_level = level_of[described];
+    for (std::size_t i = described + 1; have_goal(i); ++i) {
+      if (level_of[i] == found_level) continue;
+      PathResult attempt = attempt_on(i, false);
+      tried = std::max(tried, i + 1);
+      if (attempt.status == PathStatus::expired) break;
+      if (attempt.status == PathStatus::found && attempt.min_clearance > result.min_clearance) {
+        attempt.replaced_path_clearance = result.min_clearance;
+        result = std::move(attempt);
+        described = i;
+        break;
       }
     }
+  }
+  if (tried == 0) {
+    if (goals.expired) {
+      result.status = PathStatus::expired;
+      result.failure = goals.failure;
+    } else {
+      result.status = PathStatus::no_goal;
+      result.failure = "no goal solution: " + goals.failure;
+    }
+  } else if (result.status != PathStatus::found && goals.expired) {
+    result.status = PathStatus::expired;
+    result.failure = goals.failure;
   }
   if (result.status == PathStatus::stuck && goals.own > 0) {
     std::ostringstream why;

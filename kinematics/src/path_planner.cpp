@@ -327,8 +327,14 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
 }  // namespace
 
 PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options) {
+  return plan_path_after_first(scene, goal_q, options, plan_once(scene, goal_q, options));
+}
+
+PathResult plan_path_after_first(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options,
+                                 PathResult first) {
   const auto started = Clock::now();
-  PathResult result = plan_once(scene, goal_q, options);
+  const double first_us = first.plan_us;
+  PathResult result = std::move(first);
   if (options.method == PathMethod::pull_back) {
     // The retries keep the pulling joint the first attempt chose, rather than choose again.
     PathOptions retried = options;
@@ -361,7 +367,7 @@ PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
       }
     }
   }
-  result.plan_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+  result.plan_us = first_us + std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   return result;
 }
 

@@ -476,6 +476,37 @@ TEST(PathPlanner, GoalWithRoomReplacesAPathThatComesClosestAtItsGoal) {
   EXPECT_EQ(plain.goal_extra_clearance, 0.0);
 }
 
+// The pull-back makes its first attempt on every goal before any retry (plan_path(scene, options)):
+// on generated seed 43 no first attempt comes back from the scene's own goal solutions, and the
+// first on the goal solved again with 6 mm of room plans (85 ms as measured); the scene's own
+// goals alone are planned only by a retry (retry 7, 1.1 s). One goal planned in full is its first
+// attempt and then plan_path_after_first().
+TEST(PathPlanner, FirstAttemptsOnEveryGoalComeBeforeAnyRetry) {
+  const Scene scene = generate_feasible_scene(43).scene;
+  const PathResult path = expect_valid_path(scene, PathOptions{});
+  EXPECT_EQ(path.attempt, 0);
+  EXPECT_GT(path.goal_extra_clearance, 0.0);
+  EXPECT_NE(path_summary(scene, path).find("the pull-back's first attempt came back from none of the scene's own goal solutions"),
+            std::string::npos)
+      << path_summary(scene, path);
+  PathOptions own_only;
+  own_only.extra_goal_clearances.clear();
+  const PathResult own = plan_path(scene, own_only);
+  ASSERT_EQ(own.status, PathStatus::found) << own.failure;
+  EXPECT_GT(own.attempt, 0);
+  EXPECT_EQ(own.goal_extra_clearance, 0.0);
+  const Eigen::VectorXd goal = own.waypoints.back();
+  PathOptions first_only;
+  first_only.retry = false;
+  first_only.fallback_to_waypoints = false;
+  const PathResult first = plan_path(scene, goal, first_only);
+  EXPECT_EQ(first.status, PathStatus::stuck);
+  const PathResult after = plan_path_after_first(scene, goal, PathOptions{}, first);
+  EXPECT_EQ(after.attempt, own.attempt);
+  EXPECT_TRUE(after.waypoints == own.waypoints);
+  EXPECT_GE(after.plan_us, first.plan_us);
+}
+
 // The blended trajectory keeps half of what the planned path keeps above the margin (up to half
 // the free clearance): a blend that cuts its corner closer is passed slower. On generated seed
 // 142 the planned path keeps 2.26 mm; the blend where the tool comes out of wall1 came within

@@ -243,12 +243,21 @@ struct PathGoals {
 /// solutions are new. None when the scene's own IK finds none.
 PathGoals path_goals(const Scene& scene, const PathOptions& options = {});
 
-/// Plans from scene.start to the goals of path_goals(), taking the first one a path reaches (the
-/// goals with more clearance are solved only when none of the scene's own is reached). Throws
+/// Plans from scene.start to the goals of path_goals(), taking the first one a path reaches. The
+/// pull-back first makes only its first attempt on each goal in turn (the goals with more
+/// clearance are solved only when none of the scene's own is reached that way), and only where
+/// none plans, its retries and the middle configurations on each goal in turn. Throws
 /// std::invalid_argument when the scene has no start or no goal, or the start is not valid.
 PathResult plan_path(const Scene& scene, const PathOptions& options = {});
 
 /// Plans from scene.start to `goal_q` (a valid goal configuration).
 PathResult plan_path(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options = {});
+
+/// plan_path(scene, goal_q, options) given its first attempt, `first`: what plan_path() with
+/// options.retry and options.fallback_to_waypoints off returns. The pull-back's retries and the
+/// middle configurations follow where it is stuck, as plan_path() has them; its plan_us counts
+/// the first attempt's too.
+PathResult plan_path_after_first(const Scene& scene, const Eigen::VectorXd& goal_q, const PathOptions& options,
+                                 PathResult first);
 
 }  // namespace rrsim
