@@ -121,8 +121,8 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
     // The second pass's attempts include the first's: its failures are the ones to report.
     for (std::size_t i = 0; !stop && have_goal(i); ++i) {
       PathResult attempt = attempt_on(i, pass == 0);
-      if (pass == 0) firsts.push_back(attempt);
       stop = attempt.status == PathStatus::found || attempt.status == PathStatus::expired;
+      if (pass == 0 && !stop) firsts.push_back(attempt);  // the first pass goes on only past stuck goals
       if (i == 0 || stop || came_back_further(attempt, result)) {
         result = std::move(attempt);
         described = i;
