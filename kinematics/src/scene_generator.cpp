@@ -249,7 +249,11 @@ std::optional<Wall> place_wall(Random& rng, const Chain& chain, const Kinematics
     } else {
       center = crossing + (offset_angle < M_PI ? offset : -offset) * across + rng.uniform(-0.1, 0.1) * up;
     }
-    const Vec2 size(rounded(rng.uniform(0.8, 1.2), kSizeSteps), rounded(rng.uniform(0.8, 1.2), kSizeSteps));
+    // Two draws in sequence (the order of a call's arguments is left to the compiler: in one
+    // expression gcc drew the height first and clang the width, so a seed gave other scenes).
+    const double height = rounded(rng.uniform(0.8, 1.2), kSizeSteps);
+    const double width = rounded(rng.uniform(0.8, 1.2), kSizeSteps);
+    const Vec2 size(width, height);
     const Opening opening{hole ? OpeningType::hole : OpeningType::gap, Vec2::Zero(), rounded(r + play, kLengthSteps)};
     const Wall wall = make_wall(center, normal, up, thickness, size, {opening},
                                 thick ? WallModel::thick : WallModel::thin);

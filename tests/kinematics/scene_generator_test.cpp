@@ -272,6 +272,32 @@ TEST_F(SceneGenerator, SameSeedGivesTheSameScene) {
   EXPECT_NE(scene_to_yaml(scenes()[0].scene), scene_to_yaml(scenes()[1].scene));
 }
 
+// A seed names one scene whatever the compiler: these are the walls gcc 12 and clang 14 both
+// generate for seeds 1 and 334 (each wall's two size draws were once one call's arguments, whose
+// order is the compiler's: clang drew other scenes from seed 334 on, with other kinds of walls).
+TEST_F(SceneGenerator, SeedGivesTheSameWallsWithEveryCompiler) {
+  const auto sizes = [](const Scene& scene) {
+    std::vector<Vec2> found;
+    for (const NamedObstacle& obstacle : scene.obstacles) {
+      if (const Wall* wall = std::get_if<Wall>(&obstacle.shape)) found.push_back(wall->size);
+    }
+    return found;
+  };
+  const std::vector<Vec2> first = sizes(scenes()[1].scene);
+  ASSERT_EQ(first.size(), 3u);
+  EXPECT_EQ(first[0], Vec2(1.031, 1.165));
+  EXPECT_EQ(first[1], Vec2(1.091, 0.998));
+  EXPECT_EQ(first[2], Vec2(1.147, 0.817));
+  const GeneratedScene later = generate_feasible_scene(334);
+  EXPECT_NE(later.scene.description.find("L4 through a thin hole, L7 through a thick hole, 0 balls, 1 pillar"),
+            std::string::npos)
+      << later.scene.description;
+  const std::vector<Vec2> walls = sizes(later.scene);
+  ASSERT_EQ(walls.size(), 2u);
+  EXPECT_EQ(walls[0], Vec2(1.071, 1.197));
+  EXPECT_EQ(walls[1], Vec2(1.081, 0.954));
+}
+
 TEST_F(SceneGenerator, OptionsAreHonoured) {
   GeneratorOptions options;
   options.min_joints = options.max_joints = 14;
