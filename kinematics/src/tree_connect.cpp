@@ -4,6 +4,7 @@
 #include "rrsim/kinematics/path_shortcut.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -103,6 +104,7 @@ TreeConnectResult tree_connect(const Scene& scene, KinematicsWorkspace& ws, cons
   }
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double log_joints = std::log(static_cast<double>(n) + 1.0);
   Tree from_a{{qa}, {-1}}, from_b{{qb}, {-1}};
   bool a_grows = true;
   while (!connector.spent()) {
@@ -110,6 +112,12 @@ TreeConnectResult tree_connect(const Scene& scene, KinematicsWorkspace& ws, cons
     Tree& other = a_grows ? from_b : from_a;
     Eigen::VectorXd sample(n);
     for (Eigen::Index i = 0; i < n; ++i) sample[i] = lower[i] + (upper[i] - lower[i]) * unit(rng);
+    if (unit(rng) < options.prefix_share) {
+      // Only J1..Jk drawn, k log-uniform in 1..n; the joints beyond at one point of the line.
+      const auto k = std::min<Eigen::Index>(n, static_cast<Eigen::Index>(std::exp(unit(rng) * log_joints)));
+      const double along = unit(rng);
+      for (Eigen::Index i = k; i < n; ++i) sample[i] = qa[i] + along * (qb[i] - qa[i]);
+    }
     int added = -1;
     if (connector.extend(grown, sample, added) != Extension::blocked) {
       const Eigen::VectorXd target = grown.nodes[static_cast<std::size_t>(added)];

@@ -871,6 +871,40 @@ TEST(TreeConnect, GoesAroundABallInTheWay) {
   }
 }
 
+// Generated seed 17: the pull-back's first attempt brings the arm out of its walls, but the
+// straight connection to the start is held by an obstacle near the base. The trees' samples that
+// draw only the joints up to a random one (TreeConnectOptions::prefix_share) go around it where
+// uniform samples alone do not within the same checks; the pull-back then plans at that attempt.
+TEST(TreeConnect, SamplesOfTheJointsByTheBaseGoAroundAnObstacleThere) {
+  const Scene scene = generate_feasible_scene(17).scene;
+  PathOptions first_only;
+  first_only.retry = false;
+  first_only.fallback_to_waypoints = false;
+  first_only.extra_goal_clearances.clear();
+  PathOptions no_trees = first_only;
+  no_trees.tree_checks = 0;
+  const PathResult stuck = plan_path(scene, no_trees);
+  ASSERT_EQ(stuck.status, PathStatus::stuck);
+  ASSERT_EQ(stuck.failure.rfind("pull-back reached the first wall but found no connection to the start", 0), 0u)
+      << stuck.failure;
+  ASSERT_FALSE(stuck.stuck_retraction.empty());
+  const Eigen::VectorXd& retracted = stuck.stuck_retraction.back();
+  KinematicsWorkspace ws(scene.robot);
+  TreeConnectOptions uniform;
+  uniform.prefix_share = 0.0;
+  EXPECT_FALSE(tree_connect(scene, ws, retracted, *scene.start, uniform).found);
+  const TreeConnectResult tree = tree_connect(scene, ws, retracted, *scene.start);
+  ASSERT_TRUE(tree.found) << tree.failure;
+  EXPECT_EQ(tree.waypoints.front(), retracted);
+  EXPECT_EQ(tree.waypoints.back(), *scene.start);
+  for (std::size_t k = 0; k + 1 < tree.waypoints.size(); ++k) {
+    EXPECT_TRUE(certify_motion(scene, ws, tree.waypoints[k], tree.waypoints[k + 1]).valid) << "segment " << k;
+  }
+  const PathResult path = expect_valid_path(scene, first_only);
+  EXPECT_EQ(path.method, "pull-back");
+  EXPECT_EQ(path.attempt, 0);
+}
+
 TEST(PathPlanner, NoStartIsBadInput) {
   Scene scene = load_sample("paper12");
   scene.start.reset();

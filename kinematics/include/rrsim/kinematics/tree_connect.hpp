@@ -7,7 +7,13 @@
 /// held against a pillar or a wall face it must go around).
 ///
 /// Samples are uniform in the box of the two ends, widened by `spread` on every joint and cut to
-/// the joint limits. Each tree in turn extends its nearest node (Euclidean in joint space) towards
+/// the joint limits. A share `prefix_share` of them draw only the joints from the base up to Jk,
+/// k log-uniform in 1..n (J1 alone as likely as J2..J3, as J4..J7, ...), and take the joints
+/// beyond from one random point of the straight line between the two ends: a link held against an
+/// obstacle near the base goes around it by the few joints before it, while the arm beyond keeps a
+/// shape between its two ends (long-arm seed 173, a pillar across L3: the uniform samples alone
+/// find no connection in 20000 checks from any of 5 seeds; with them, from each, in a median 8921).
+/// Each tree in turn extends its nearest node (Euclidean in joint space) towards
 /// the sample by at most `max_move` metres of robot motion (motion_bound()), then the other tree
 /// extends towards that new node until it reaches it or is blocked. Found: the tree path, then
 /// shortcut by proven segments (path_shortcut.hpp).
@@ -26,6 +32,7 @@ struct TreeConnectOptions {
   int max_checks = 20000;    ///< segment proofs it may spend (the shortcuts included)
   double spread = 1.5;       ///< radians the sampling box reaches beyond the two ends on each joint
   double max_move = 0.4;     ///< metres of robot motion per tree edge
+  double prefix_share = 0.8; ///< of the samples that draw only the joints up to a random one (above)
   std::uint64_t seed = 1;    ///< of the samples
   MotionOptions motion;      ///< of certify_motion()
   Deadline deadline;         ///< checked before every segment proof
