@@ -12,7 +12,7 @@
 /// beyond from one random point of the straight line between the two ends: a link held against an
 /// obstacle near the base goes around it by the few joints before it, while the arm beyond keeps a
 /// shape between its two ends (long-arm seed 173, a pillar across L3: the uniform samples alone
-/// find no connection in 20000 checks from any of 5 seeds; with them, from each, in a median 8921).
+/// find no connection in 20000 checks from any of 5 seeds; with them, 4 of the 5 find one).
 /// Each tree in turn extends its nearest node (Euclidean in joint space) towards
 /// the sample by at most `max_move` metres of robot motion (motion_bound()), then the other tree
 /// extends towards that new node until it reaches it or is blocked. Found: the tree path, then
