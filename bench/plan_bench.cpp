@@ -53,6 +53,7 @@
 #include "rrsim/kinematics/path_planner.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
 #include "rrsim/kinematics/scene_generator.hpp"
+#include "rrsim/kinematics/validity.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -358,13 +359,28 @@ FeedLine check_feed(int seed, const rrsim::Scene& scene) {
   return {head + rrsim::describe(scene, check, options) + took, check.verdict == rrsim::FeedCheck::Verdict::blocked};
 }
 
+/// "seed (0.12 mm)" for a planned path that keeps less than 1 mm, with ", the start's own" (or
+/// the goal's) where the start (or the goal solution) itself keeps no more: no path can do better.
+std::string close_path_item(int seed, const rrsim::Scene& scene, const rrsim::PathResult& path) {
+  rrsim::KinematicsWorkspace ws(scene.robot);
+  const rrsim::ValidityOptions free{.require_goal = false, .require_passages = false};
+  const double start = rrsim::check_configuration(scene, ws, path.waypoints.front(), free).min_clearance;
+  const double goal = rrsim::check_configuration(scene, ws, path.waypoints.back(), free).min_clearance;
+  const char* where = path.min_clearance >= start - 1e-6 ? ", the start's own"
+                      : path.min_clearance >= goal - 1e-6 ? ", the goal's own"
+                                                           : "";
+  char item[64];
+  std::snprintf(item, sizeof item, "%d (%.2f mm%s)", seed, path.min_clearance * 1e3, where);
+  return item;
+}
+
 GeneratedNumbers run_generated(const Options& opt) {
   GeneratedNumbers numbers;
   std::vector<std::string> feed_checks;
   std::vector<double> ms, blend_ms, clearance_mm, joint_length;
   std::map<std::string, std::vector<int>> failures;
   std::map<int, std::vector<int>> planned_by;  ///< PathResult::attempt -> the seeds it planned
-  std::multimap<double, int> under_1mm;        ///< least clearance (mm) under 1 mm -> the seed
+  std::multimap<double, std::string> under_1mm;  ///< least clearance (mm) under 1 mm -> "seed (mm[, where])"
   const auto section_started = Clock::now();
   std::vector<int> planned_seeds = opt.generated_seeds;
   for (int seed = 1; opt.generated_seeds.empty() && seed <= opt.generated; ++seed) planned_seeds.push_back(seed);
@@ -393,7 +409,9 @@ GeneratedNumbers run_generated(const Options& opt) {
         numbers.slowed += result.slowed_corners;
         blend_ms.push_back(result.blend_us / 1000.0);
         clearance_mm.push_back(result.min_clearance * 1e3);
-        if (clearance_mm.back() < 1.0) under_1mm.emplace(clearance_mm.back(), seed);
+        if (clearance_mm.back() < 1.0) {
+          under_1mm.emplace(clearance_mm.back(), close_path_item(seed, generated.scene, result));
+        }
         joint_length.push_back(result.joint_length);
         if (result.clearance_pushed > 0) numbers.before_push_mm.push_back(result.clearance_before_push * 1e3);
         if (opt.feed_check_all) {
@@ -432,11 +450,7 @@ GeneratedNumbers run_generated(const Options& opt) {
               numbers.blended, numbers.stops, numbers.corners, numbers.slowed, median(blend_ms));
   if (!clearance_mm.empty()) {
     std::vector<std::string> items;
-    for (const auto& [mm, seed] : under_1mm) {
-      char item[48];
-      std::snprintf(item, sizeof item, "%d (%.2f mm)", seed, mm);
-      items.emplace_back(item);
-    }
+    for (const auto& [mm, item] : under_1mm) items.push_back(item);
     const std::string close = items.empty() ? "" :  " [seeds " + first_twelve(items, ", ") + "]";
     std::printf("  their least clearance: median %.2f mm, 10th percentile %.2f mm, lowest %.3f mm, %zu under 1 mm%s; "
                 "joint-space length: median %.2f rad\n",
