@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdint>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string_view>
@@ -78,6 +79,117 @@ std::optional<std::string> check_stl(const std::filesystem::path& file, std::uin
          " bytes) but the file has " + std::to_string(size) + " bytes (truncated or not an STL)";
 }
 
+// One property of a PLY element: a scalar of `bytes`, or a list whose length is of `bytes` and
+// whose entries are of `entry_bytes`.
+struct PlyProperty {
+  std::string type;  // the scalar's, or the list length's
+  std::uintmax_t bytes = 0;
+  bool list = false;
+  std::uintmax_t entry_bytes = 0;
+};
+
+struct PlyElement {
+  std::string name;
+  std::uintmax_t count = 0;
+  std::uintmax_t fixed_bytes = 0;  // binary bytes of one entry at least
+  std::uintmax_t properties = 0;
+  std::vector<PlyProperty> layout;
+};
+
+// The largest value a PLY integer type holds (a list's length must be one).
+std::uintmax_t largest_of(const std::string& type) {
+  if (type == "char" || type == "int8") return 127;
+  if (type == "uchar" || type == "uint8") return 255;
+  if (type == "short" || type == "int16") return 32767;
+  if (type == "ushort" || type == "uint16") return 65535;
+  if (type == "int" || type == "int32") return 2147483647;
+  return 4294967295;  // uint, and the float types assimp converts
+}
+
+// The body of a PLY from byte `body` on (format 0 ASCII, 1 binary little-endian, 2 big-endian),
+// walked entry by entry as assimp 5.2 reads it (in ASCII one line per entry, the values it lacks
+// left out): assimp reserves each list's length as it reads it, unchecked, so a face whose length
+// says billions (a 211-byte ASCII file: "39999999931" for a uchar) exhausts the memory. A length
+// beyond its type or beyond what the rest of the file can hold is refused; where the file ends
+// early the walk stops (assimp reports that).
+std::optional<std::string> check_ply_lists(const std::filesystem::path& file, std::size_t body,
+                                           const std::vector<PlyElement>& elements, int format) {
+  const bool any_list = std::any_of(elements.begin(), elements.end(), [](const PlyElement& e) {
+    return std::any_of(e.layout.begin(), e.layout.end(), [](const PlyProperty& p) { return p.list; });
+  });
+  if (!any_list) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t at = body;
+  std::size_t line_end = body;  // ASCII: where the entry's line ends
+  bool started = false;         // ASCII: a line has been taken
+  // The next whitespace-separated token on the entry's line; empty at its end.
+  const auto token = [&]() {
+    while (at < line_end && std::isspace(static_cast<unsigned char>(data[at]))) ++at;
+    const std::size_t from = at;
+    while (at < line_end && !std::isspace(static_cast<unsigned char>(data[at]))) ++at;
+    return std::string_view(data).substr(from, at - from);
+  };
+  // An unsigned binary integer of `bytes` at `at`; false past the end.
+  const auto binary_length = [&](std::uintmax_t bytes, std::uintmax_t& value) {
+    if (at + bytes > data.size()) return false;
+    value = 0;
+    for (std::uintmax_t k = 0; k < bytes; ++k) {
+      const std::uintmax_t byte = static_cast<unsigned char>(data[at + (format == 2 ? k : bytes - 1 - k)]);
+      value = (value << 8) | byte;
+    }
+    at += bytes;
+    return true;
+  };
+  for (const PlyElement& e : elements) {
+    for (std::uintmax_t entry = 0; entry < e.count; ++entry) {
+      if (format == 0) {
+        at = started ? line_end + 1 : body;
+        started = true;
+        if (at >= data.size()) return std::nullopt;
+        line_end = std::min(data.find('\n', at), data.size());
+      }
+      for (const PlyProperty& p : e.layout) {
+        if (!p.list) {
+          if (format != 0) {
+            if ((at += p.bytes) > data.size()) return std::nullopt;
+          } else if (token().empty()) {
+            break;
+          }
+          continue;
+        }
+        std::uintmax_t length = 0;
+        const std::uintmax_t left = data.size() - std::min(at, data.size());
+        if (format == 0) {
+          const std::string_view word = token();
+          if (word.empty()) break;
+          if (word.size() > 19 || word.find_first_not_of("0123456789") != std::string_view::npos)
+            return "PLY " + e.name + " " + std::to_string(entry) + ": list length " + shown(word) +
+                   " is not a whole number";
+          length = std::stoull(std::string(word));
+        } else if (!binary_length(p.bytes, length)) {
+          return std::nullopt;
+        }
+        if (length > largest_of(p.type))
+          return "PLY " + e.name + " " + std::to_string(entry) + ": list length " + std::to_string(length) +
+                 " does not fit its type " + p.type;
+        // ASCII entries need a digit and a separator each; binary ones their bytes.
+        const std::uintmax_t need = mul_sat(length, format == 0 ? 2 : p.entry_bytes);
+        if (need > left + 1)
+          return "PLY " + e.name + " " + std::to_string(entry) + ": list of " + std::to_string(length) +
+                 " entries, more than the " + std::to_string(left) + " bytes left in the file hold";
+        if (format == 0) {
+          for (std::uintmax_t k = 0; k < length && !token().empty(); ++k) {
+          }
+        } else if ((at += length * p.entry_bytes) > data.size()) {
+          return std::nullopt;
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 // PLY: "element NAME COUNT" lines with their properties, up to "end_header".
 std::optional<std::string> check_ply(const std::filesystem::path& file, std::uintmax_t size, std::size_t max_triangles) {
   const std::string head = read_prefix(file, 1 << 20);
@@ -95,13 +207,7 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
   std::istringstream lines(head.substr(0, end));
   std::string line;
   bool binary = false;
-  struct Element {
-    std::string name;
-    std::uintmax_t count = 0;
-    std::uintmax_t fixed_bytes = 0;  // binary bytes of one entry at least
-    std::uintmax_t properties = 0;
-  };
-  std::vector<Element> elements;
+  std::vector<PlyElement> elements;
   // Bytes of each PLY scalar type; a header naming anything else sends assimp into a loop.
   const std::map<std::string, std::uintmax_t> type_size{
       {"char", 1},  {"uchar", 1},  {"int8", 1},  {"uint8", 1},  {"short", 2},   {"ushort", 2},
@@ -118,7 +224,7 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       words >> kind;
       binary = kind.rfind("binary", 0) == 0;
     } else if (key == "element") {
-      Element e;
+      PlyElement e;
       std::string count;
       words >> e.name >> count;
       // assimp 5.2 reads the count of an element it does not know by name (not vertex, face,
@@ -131,25 +237,31 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       e.count = std::stoull(count);
       // assimp 5.2 sizes an element's buffer by its first declaration and writes a later one of
       // the same name into it, past its end when that one is longer.
-      for (const Element& earlier : elements) {
+      for (const PlyElement& earlier : elements) {
         if (earlier.name == e.name) return "PLY element " + shown(e.name) + " is declared twice";
       }
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
       std::string type, entry;
       words >> type;
+      PlyProperty property;
       // A list stores its length first, then at least one entry for faces; count only the length.
       if (type == "list") {
         words >> type >> entry;
         if (type_size.count(entry) == 0) return "PLY property type " + shown(entry) + " unknown";
+        property.list = true;
+        property.entry_bytes = type_size.at(entry);
       }
       if (type_size.count(type) == 0) return "PLY property type " + shown(type) + " unknown";
+      property.type = type;
+      property.bytes = type_size.at(type);
       elements.back().fixed_bytes += type_size.at(type);
       ++elements.back().properties;
+      elements.back().layout.push_back(property);
     }
   }
   std::uintmax_t needed = 0;
-  for (const Element& e : elements) {
+  for (const PlyElement& e : elements) {
     if ((e.name == "face" || e.name == "tristrips") && e.count > max_triangles)
       return "PLY declares " + std::to_string(e.count) + " faces, more than the cap of " + std::to_string(max_triangles);
     if (e.name == "vertex" && e.count > mul_sat(3, max_triangles))
@@ -162,7 +274,9 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
   if (needed > size)
     return "PLY header declares data of at least " + std::to_string(needed) + " bytes but the file has " +
            std::to_string(size) + " bytes (truncated)";
-  return std::nullopt;
+  std::size_t body = end + 10;
+  while (body < head.size() && (head[body] == '\r' || head[body] == '\n')) ++body;
+  return check_ply_lists(file, body, elements, binary ? (head.find("binary_big_endian") < end ? 2 : 1) : 0);
 }
 
 // OFF: a keyword ("OFF", with the optional prefixes ST, C, N, 4 and n: "COFF", "nOFF", ...), then
