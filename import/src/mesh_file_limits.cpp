@@ -92,7 +92,6 @@ struct PlyElement {
   std::string name;
   std::uintmax_t count = 0;
   std::uintmax_t fixed_bytes = 0;  // binary bytes of one entry at least
-  std::uintmax_t properties = 0;
   std::vector<PlyProperty> layout;
 };
 
@@ -178,11 +177,11 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
         if (need > left + 1)
           return "PLY " + e.name + " " + std::to_string(entry) + ": list of " + std::to_string(length) +
                  " entries, more than the " + std::to_string(left) + " bytes left in the file hold";
-        if (format == 0) {
-          for (std::uintmax_t k = 0; k < length && !token().empty(); ++k) {
-          }
-        } else if ((at += length * p.entry_bytes) > data.size()) {
-          return std::nullopt;
+        if (format != 0) {
+          if ((at += length * p.entry_bytes) > data.size()) return std::nullopt;
+        } else {
+          std::uintmax_t read = 0;
+          while (read < length && !token().empty()) ++read;
         }
       }
     }
@@ -256,7 +255,6 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       property.type = type;
       property.bytes = type_size.at(type);
       elements.back().fixed_bytes += type_size.at(type);
-      ++elements.back().properties;
       elements.back().layout.push_back(property);
     }
   }
@@ -268,14 +266,17 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       return "PLY declares " + std::to_string(e.count) + " vertices, more than 3 per triangle of the cap of " +
              std::to_string(max_triangles);
     // ASCII entries need at least a digit and a separator per property.
-    const std::uintmax_t entry = binary ? e.fixed_bytes : 2 * e.properties;
+    const std::uintmax_t entry = binary ? e.fixed_bytes : 2 * e.layout.size();
     needed = add_sat(needed, mul_sat(e.count, entry));
   }
   if (needed > size)
     return "PLY header declares data of at least " + std::to_string(needed) + " bytes but the file has " +
            std::to_string(size) + " bytes (truncated)";
+  // The body starts where assimp starts it: after end_header, an optional CR and every LF (so
+  // binary data that begins with the byte 0x0a is read one byte on, and walked so here).
   std::size_t body = end + 10;
-  while (body < head.size() && (head[body] == '\r' || head[body] == '\n')) ++body;
+  if (body < head.size() && head[body] == '\r') ++body;
+  while (body < head.size() && head[body] == '\n') ++body;
   return check_ply_lists(file, body, elements, binary ? (head.find("binary_big_endian") < end ? 2 : 1) : 0);
 }
 
