@@ -217,7 +217,12 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
     std::istringstream words(line);
     std::string key;
     words >> key;
-    // Other lines (comments, and free text some exporters write) assimp skips.
+    // A line of any other kind is refused: assimp reads such lines its own way ("pproperty list
+    // ..." still declared a list to it), and the walk of the body below must see the entries as
+    // assimp does.
+    if (key.empty() || key == "comment" || key == "obj_info") continue;
+    if (key != "format" && key != "element" && key != "property")
+      return "PLY header line " + shown(line) + " is not a comment, format, element or property line";
     if (key == "format") {
       std::string kind;
       words >> kind;
