@@ -91,9 +91,15 @@ struct PlyProperty {
 struct PlyElement {
   std::string name;
   std::uintmax_t count = 0;
-  std::uintmax_t fixed_bytes = 0;  // binary bytes of one entry at least
   std::vector<PlyProperty> layout;
 };
+
+// The binary bytes of one entry of `e` at least: its scalars and its lists' lengths.
+std::uintmax_t least_binary_bytes(const PlyElement& e) {
+  std::uintmax_t bytes = 0;
+  for (const PlyProperty& p : e.layout) bytes += p.bytes;
+  return bytes;
+}
 
 // The largest value a PLY integer type holds (a list's length must be one).
 std::uintmax_t largest_of(const std::string& type) {
@@ -222,7 +228,7 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
     // assimp does.
     if (key.empty() || key == "comment" || key == "obj_info") continue;
     if (key != "format" && key != "element" && key != "property")
-      return "PLY header line " + shown(line) + " is not a comment, format, element or property line";
+      return "PLY header line " + shown(line) + " is not a comment, obj_info, format, element or property line";
     if (key == "format") {
       std::string kind;
       words >> kind;
@@ -259,7 +265,6 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       if (type_size.count(type) == 0) return "PLY property type " + shown(type) + " unknown";
       property.type = type;
       property.bytes = type_size.at(type);
-      elements.back().fixed_bytes += type_size.at(type);
       elements.back().layout.push_back(property);
     }
   }
@@ -271,7 +276,7 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
       return "PLY declares " + std::to_string(e.count) + " vertices, more than 3 per triangle of the cap of " +
              std::to_string(max_triangles);
     // ASCII entries need at least a digit and a separator per property.
-    const std::uintmax_t entry = binary ? e.fixed_bytes : 2 * e.layout.size();
+    const std::uintmax_t entry = binary ? least_binary_bytes(e) : 2 * e.layout.size();
     needed = add_sat(needed, mul_sat(e.count, entry));
   }
   if (needed > size)
