@@ -11,6 +11,7 @@ rrsim_add_layer(kinematics
     src/sweep_plan.cpp
     src/semi_analytic_solver.cpp
     src/ik_solver.cpp
+    src/goal_repair.cpp
     src/passage_choice.cpp
     src/analytic/trig_roots.cpp
     src/analytic/joint_geometry.cpp
@@ -29,6 +30,7 @@ rrsim_add_layer(kinematics
     src/pull_back.cpp
     src/body_tracking.cpp
     src/path_shortcut.cpp
+    src/least_motion.cpp
     src/path_clearance.cpp
     src/middle_configurations.cpp
     src/tree_connect.cpp

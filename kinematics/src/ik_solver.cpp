@@ -1,5 +1,7 @@
 #include "rrsim/kinematics/ik_solver.hpp"
 
+#include "goal_repair.hpp"
+
 #include "rrsim/kinematics/backbone.hpp"
 #include "rrsim/kinematics/passage_choice.hpp"
 #include "rrsim/kinematics/pose_solver.hpp"
@@ -159,7 +161,7 @@ namespace {
 /// nearest candidate is then converged on the goal pose alone (Newton, from where it stopped; it
 /// moves little) and kept when the whole validity test passes (threading included).
 void polish_on_pose(const Scene& scene, const ConstraintEquations& exact, const Eigen::VectorXd& nearest,
-                    const IkOptions& options, IkResult& out) {
+                    const IkOptions& options, IkResult& out, std::vector<Eigen::VectorXd>& refused) {
   ConstraintEquations pose = exact;
   pose.passages.clear();
   pose.contacts.clear();
@@ -177,6 +179,7 @@ void polish_on_pose(const Scene& scene, const ConstraintEquations& exact, const 
   solution.iterations = polished.iterations;
   solution.branch = "the nearest candidate converged on the pose alone";
   if (solution.report.valid) out.solutions.push_back(std::move(solution));
+  else refused.push_back(polished.q);
 }
 
 void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult& out) {
@@ -212,6 +215,8 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   const double contact_gap = std::max(scene.solver.margin, 0.0) + 0.25 * chain.radius;
   constexpr int kContactRounds = 4;
   std::string plan_failure;
+  // Candidates on the goal pose that the validity test refused, for repair_on_goal().
+  std::vector<Eigen::VectorXd> refused;
 
   // Initial values, tried in turn until one converges to a valid solution:
   // the backbone through the openings, the user's start itself, then the backbone bulged the
@@ -310,6 +315,7 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
           added |= add_self_contact(eq, scene, solution.report.self_pair_first, solution.report.self_pair_second,
                                     contact_gap);
         }
+        if (!added || round + 1 == kContactRounds) refused.push_back(c.result.q);
         if (!added) {
           note_failure(0.0, "converged, but not valid: " + solution.report.problems.front());
           break;
@@ -323,7 +329,18 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
     // --all enumerates the branches of the first initial value; the others are only fallbacks.
     if (!out.solutions.empty()) break;
   }
-  if (out.solutions.empty() && !out.expired && nearest.size() > 0) polish_on_pose(scene, exact, nearest, options, out);
+  if (out.solutions.empty() && !out.expired && nearest.size() > 0) polish_on_pose(scene, exact, nearest, options, out, refused);
+  // The last resort: the refused candidates moved, keeping the pose, until the test passes.
+  for (std::size_t r = 0; r < refused.size() && out.solutions.empty() && !options.deadline.expired(); ++r) {
+    const std::optional<Eigen::VectorXd> repaired = detail::repair_on_goal(scene, refused[r]);
+    ++out.candidates;
+    if (!repaired) continue;
+    IkSolution solution;
+    solution.q = *repaired;
+    solution.report = check_configuration(scene, ws, *repaired);
+    solution.branch = "a refused candidate repaired on the goal pose";
+    out.solutions.push_back(std::move(solution));
+  }
   std::stable_sort(out.solutions.begin(), out.solutions.end(), [](const IkSolution& a, const IkSolution& b) {
     return a.report.min_clearance > b.report.min_clearance;
   });

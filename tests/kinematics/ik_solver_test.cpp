@@ -102,6 +102,26 @@ TEST(IkSolver, NearestCandidateOnThePoseAloneWhenThePassageCentresOverconstrain)
   EXPECT_EQ(result.solutions.front().branch, "the nearest candidate converged on the pose alone");
 }
 
+// Generated seed 1875: 10 joints, a thick hole threaded by L4 with exactly J1..J4 before it and
+// the pose held by the six others, so no joint is left to spare. The candidates converge with L4
+// on the hole's axis (or through its centre) but short of the wall; the hole's play allows a
+// solution (the scene was built around one), which the goal repair reaches by small motions
+// that keep the pose.
+TEST(IkSolver, RefusedCandidateRepairedOnThePoseWhereNoJointIsLeftToSpare) {
+  const GeneratedScene generated = generate_feasible_scene(1875);
+  ASSERT_EQ(generated.scene.robot.dof(), 10);
+  ASSERT_EQ(generated.scene.passages.size(), 1u);
+  ASSERT_EQ(generated.scene.passages.front().link, 4);
+  const IkResult result = solve_ik(generated.scene);
+  expect_valid_solutions(generated.scene, result, "generated seed 1875");
+  ASSERT_FALSE(result.solutions.empty()) << result.failure;
+  EXPECT_EQ(result.solutions.front().branch, "a refused candidate repaired on the goal pose");
+  KinematicsWorkspace ws(generated.scene.robot);
+  const ValidityReport report = check_configuration(generated.scene, ws, result.solutions.front().q);
+  ASSERT_EQ(report.passages.size(), 1u);
+  EXPECT_TRUE(report.passages.front().crosses && report.passages.front().inside && report.passages.front().forward);
+}
+
 TEST(IkSolver, UnreachableGoalFailsWithAReason) {
   Scene scene = load_sample("paper14");
   scene.goal->position = Eigen::Vector3d(5.0, 0.0, 0.5);  // beyond the 2.07 m reach
