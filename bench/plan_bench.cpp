@@ -4,7 +4,7 @@
 //
 //   rrsim_bench_plan [--ompl-seconds S] [--seeds N] [--repeats N] [--generated N] [--generated-seconds S]
 //                    [--no-samples] [--quick] [--profile SCENE [--count N]]
-//                    [--generated-seed S]... [--write-generated DIR] [--feed-check-all]
+//                    [--generated-seed S]... [--write-generated DIR] [--feed-check-all] [--ompl-generated N]
 //
 // rrsim: plan_path(scene) from the scene's start to its first IK solution, `repeats` times
 // (5; 3 with --quick; no further runs once 5 s are spent), wall clock (std::chrono::steady_clock) around the whole call (IK of
@@ -32,6 +32,12 @@
 // joints before that wall can feed the arm back through it at all; the scenes it blocks (very
 // probably without a path) are counted apart in a second line, the target's verdict counts all.
 // --feed-check-all runs the check on the planned scenes too, where it must block none.
+// OMPL on generated scenes (--ompl-generated N, default 10; 3 with --quick; none with --no-samples
+// unless given): on the first N generated scenes, RRTConnect and PRM with seeds 1..min(--seeds, 3),
+// the same time limit and check as above, from the scene's start to the goal configuration rrsim's
+// path ends at (where rrsim found none, the first goal it tried); rrsim's time is that scene's one
+// plan_path() call, its goal IK included. OMPL solves none of the sample scenes, so this is where
+// the speed-up target can be measured at all; the verdict is printed for these scenes.
 // --profile SCENE (paper12, paper14, six, desk) plans that sample scene with the pull-back --count
 // times (default 20) and prints the median time, waypoints and clearance; nothing else runs.
 // For instruction counts, under callgrind:
@@ -95,6 +101,7 @@ struct Options {
   bool feed_check_all = false;       ///< the feed check on the planned generated scenes too
   double free_clearance = rrsim::PathOptions{}.free_clearance;  ///< of the generated scenes' plans
   rrsim::GeneratorOptions generator;  ///< of the generated scenes (--joints sets their range of joints)
+  int ompl_generated = 10;            ///< OMPL also on the first this many generated scenes (0: none)
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -110,6 +117,11 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bool no_samples = false;
   app.add_flag("--no-samples", no_samples, "skip the sample scenes and OMPL (only the generated scenes)");
+  auto* ompl_generated =
+      app.add_option("--ompl-generated", o.ompl_generated,
+                     "OMPL RRTConnect and PRM also on the first N generated scenes, seeds 1..min(--seeds, 3) each "
+                     "(default 10; 3 with --quick; 0: none; none with --no-samples unless given)")
+          ->check(CLI::NonNegativeNumber);
   app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats, 50 generated scenes");
   app.add_option("--profile", o.profile, "only plan this sample scene (pull-back) --count times, for profiling")
       ->check(CLI::IsMember({"paper12", "paper14", "six", "desk"}));
@@ -138,6 +150,7 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
   if (!o.generated_seeds.empty()) o.generated = static_cast<int>(o.generated_seeds.size());
   o.samples = !no_samples;
   if (o.quick && generated->count() == 0) o.generated = 50;
+  if (ompl_generated->count() == 0) o.ompl_generated = no_samples ? 0 : o.quick ? 3 : o.ompl_generated;
   if (o.quick) {
     if (seconds->count() == 0) o.ompl_seconds = 2.0;
     if (seeds->count() == 0) o.seeds = 3;
@@ -374,6 +387,103 @@ std::string close_path_item(int seed, const rrsim::Scene& scene, const rrsim::Pa
   return item;
 }
 
+/// OMPL beside rrsim on one generated scene: from its start to the goal rrsim's path ends at (or,
+/// where rrsim found none, the first goal it tried), so that the speed-up is measured where OMPL
+/// can succeed at all, which it does on none of the sample scenes. OMPL is given that goal; rrsim's
+/// time includes solving it.
+struct GeneratedOmpl {
+  int seed = 0;
+  int joints = 0;
+  std::size_t walls = 0;
+  double rrsim_ms = 0.0;
+  bool rrsim_found = false;
+  bool have_goal = false;
+  OmplRow rrt_connect, prm;
+};
+
+GeneratedOmpl run_generated_ompl(int seed, const rrsim::Scene& scene, const rrsim::PathResult& result, double rrsim_ms,
+                                 const Options& opt) {
+  GeneratedOmpl out;
+  out.seed = seed;
+  out.joints = scene.robot.dof();
+  out.walls = static_cast<std::size_t>(std::count_if(scene.obstacles.begin(), scene.obstacles.end(), [](const auto& o) {
+    return std::holds_alternative<rrsim::Wall>(o.shape);
+  }));
+  out.rrsim_ms = rrsim_ms;
+  out.rrsim_found = result.status == rrsim::PathStatus::found;
+  Eigen::VectorXd goal;
+  if (out.rrsim_found) {
+    goal = result.waypoints.back();
+  } else {
+    const rrsim::PathGoals goals = rrsim::path_goals(scene);
+    if (goals.goals.empty()) return out;
+    goal = goals.goals.front().q;
+  }
+  out.have_goal = true;
+  Options few = opt;
+  few.seeds = std::min(opt.seeds, 3);
+  out.rrt_connect = run_ompl(scene, goal, rrsim::bench::OmplPlanner::rrt_connect, few);
+  out.prm = run_ompl(scene, goal, rrsim::bench::OmplPlanner::prm, few);
+  return out;
+}
+
+/// The OMPL lines of the generated section and the speed-up target on them: at least
+/// kSpeedupOverOmpl times OMPL's median where OMPL succeeds, success where it does not.
+void print_generated_ompl(const std::vector<GeneratedOmpl>& rows, const Options& opt) {
+  if (rows.empty()) return;
+  std::printf("  OMPL on the first %zu of them (from the start to the goal rrsim's path ends at, seeds 1..%d, %.3g s "
+              "each; rrsim's time includes solving that goal):\n",
+              rows.size(), std::min(opt.seeds, 3), opt.ompl_seconds);
+  bool pass = true;
+  int ompl_solved = 0;
+  std::vector<double> speedups;
+  std::vector<std::string> rrsim_failed, too_slow;
+  for (const GeneratedOmpl& r : rows) {
+    if (!r.rrsim_found) rrsim_failed.push_back(std::to_string(r.seed));
+    std::string line = "seed " + std::to_string(r.seed) + " (" + std::to_string(r.joints) + " joints, " +
+                       std::to_string(r.walls) + (r.walls == 1 ? " wall" : " walls") + "): rrsim ";
+    char text[160];
+    std::snprintf(text, sizeof text, "%.1f ms %s", r.rrsim_ms, r.rrsim_found ? "planned" : "FAILED");
+    line += text;
+    if (!r.have_goal) {
+      std::printf("    %s; no goal for OMPL\n", line.c_str());
+      continue;
+    }
+    for (const auto& [name, row] : {std::pair<const char*, const OmplRow*>{"RRTConnect", &r.rrt_connect},
+                                    std::pair<const char*, const OmplRow*>{"PRM", &r.prm}}) {
+      if (row->success > 0) {
+        const double ompl_ms = median(row->success_s) * 1e3;
+        const double speedup = ompl_ms / std::max(r.rrsim_ms, 1e-9);
+        ++ompl_solved;
+        speedups.push_back(speedup);
+        pass = pass && r.rrsim_found && speedup >= kSpeedupOverOmpl;
+        if (speedup < kSpeedupOverOmpl) too_slow.push_back(std::to_string(r.seed) + " " + name);
+        std::snprintf(text, sizeof text, "; %s %d/%d, median %.1f ms: %.3gx", name, row->success, row->runs, ompl_ms,
+                      speedup);
+      } else {
+        pass = pass && r.rrsim_found;
+        std::snprintf(text, sizeof text, "; %s 0/%d%s", name, row->runs,
+                      row->false_success > 0 ? " (false successes)" : "");
+      }
+      line += text;
+    }
+    std::printf("    %s\n", line.c_str());
+  }
+  if (speedups.empty()) {
+    std::printf("  OMPL solved none of them\n");
+  } else {
+    std::printf("  where OMPL succeeded (%d planner-scene pairs): rrsim %.3gx to %.3gx faster, median %.3gx\n",
+                ompl_solved, *std::min_element(speedups.begin(), speedups.end()),
+                *std::max_element(speedups.begin(), speedups.end()), median(speedups));
+  }
+  std::string why;
+  if (!rrsim_failed.empty()) why += "; rrsim failed seeds " + first_twelve(rrsim_failed);
+  if (!too_slow.empty()) why += "; under the ratio: " + first_twelve(too_slow, ", ");
+  std::printf("  target: >= %.0fx faster than OMPL's median where OMPL succeeds, success where it does not (these "
+              "scenes): %s%s\n",
+              kSpeedupOverOmpl, verdict(pass), why.c_str());
+}
+
 GeneratedNumbers run_generated(const Options& opt) {
   GeneratedNumbers numbers;
   std::vector<std::string> feed_checks;
@@ -381,6 +491,7 @@ GeneratedNumbers run_generated(const Options& opt) {
   std::map<std::string, std::vector<int>> failures;
   std::map<int, std::vector<int>> planned_by;  ///< PathResult::attempt -> the seeds it planned
   std::multimap<double, std::string> under_1mm;  ///< least clearance (mm) under 1 mm -> "seed (mm[, where])"
+  std::vector<GeneratedOmpl> ompl_rows;
   const auto section_started = Clock::now();
   std::vector<int> planned_seeds = opt.generated_seeds;
   for (int seed = 1; opt.generated_seeds.empty() && seed <= opt.generated; ++seed) planned_seeds.push_back(seed);
@@ -400,6 +511,9 @@ GeneratedNumbers run_generated(const Options& opt) {
       const auto started = Clock::now();
       const rrsim::PathResult result = rrsim::plan_path(generated.scene, options);
       took_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+      if (static_cast<int>(ompl_rows.size()) < opt.ompl_generated) {
+        ompl_rows.push_back(run_generated_ompl(seed, generated.scene, result, took_ms, opt));
+      }
       if (result.status == rrsim::PathStatus::found) {
         ++numbers.success;
         planned_by[result.attempt].push_back(seed);
@@ -484,6 +598,7 @@ GeneratedNumbers run_generated(const Options& opt) {
     std::printf("  feed check of the first wall where no path was found (feed_check.hpp, from each goal the planner tries):\n");
     for (const std::string& line : feed_checks) std::printf("    %s\n", line.c_str());
   }
+  print_generated_ompl(ompl_rows, opt);
   return numbers;
 }
 
