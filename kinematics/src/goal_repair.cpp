@@ -2,7 +2,6 @@
 
 #include "least_motion.hpp"
 
-#include "rrsim/geometry/clearance.hpp"
 #include "rrsim/kinematics/forward_kinematics.hpp"
 #include "rrsim/kinematics/jacobian.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
@@ -19,7 +18,6 @@ namespace rrsim::detail {
 namespace {
 
 constexpr double kNear = 0.01;         // rows for what is nearer than this to its target, metres
-constexpr int kPieces = 6;             // rows per link and obstacle: one per sixth of the link
 constexpr double kMaxPointMove = 0.01; // metres of robot motion per step at most (motion_bound())
 constexpr double kAcross = 0.002;      // a passage's link ends this far on either side of its mid-plane
 
@@ -53,54 +51,13 @@ struct FaultRows {
   }
 };
 
-/// Linear rate along the joints of a point p on link `link` in direction `along`.
-Eigen::RowVectorXd rate_of(const Chain& chain, const KinematicsWorkspace& ws, int link, const Vec3& p,
-                           const Vec3& along, Eigen::MatrixXd& jacobian) {
-  const Vec3 a = ws.points[static_cast<std::size_t>(link)];
-  const Vec3 b = ws.points[static_cast<std::size_t>(link) + 1];
-  const double length = (b - a).norm();
-  const double s = length > 0.0 ? std::clamp((p - a).dot(b - a) / length, 0.0, length) : 0.0;
-  link_point_jacobian(chain, ws, link, s, jacobian);
-  return along.transpose() * jacobian.topRows(3);
-}
-
 /// The rows at ws (filled by FK): obstacles and link pairs near or below `target`, and each
 /// passage's link ends on their sides of the wall.
 FaultRows fault_rows(const Scene& scene, const KinematicsWorkspace& ws, double target) {
   const Chain& chain = scene.robot;
-  const int n = chain.dof();
-  Eigen::MatrixXd jacobian(6, n);
+  Eigen::MatrixXd jacobian(6, chain.dof());
   FaultRows out;
-  for (int link = 1; link <= n; ++link) {
-    const Segment segment = link_segment(ws, link);
-    for (const NamedObstacle& named : scene.obstacles) {
-      const Obstacle& obstacle = named.shape;
-      if (keeps_distance(segment, obstacle, target + kNear + chain.radius)) continue;
-      for (int piece = 0; piece < kPieces; ++piece) {
-        const Vec3 from = segment.a + (piece / double(kPieces)) * (segment.b - segment.a);
-        const Vec3 to = segment.a + ((piece + 1) / double(kPieces)) * (segment.b - segment.a);
-        const SegmentDistance closest = signed_distance(Segment{from, to}, obstacle);
-        const double clearance = closest.distance - chain.radius;
-        if (clearance >= target + kNear) continue;
-        const Vec3 p = from + closest.t * (to - from);
-        out.add(rate_of(chain, ws, link, p, distance_gradient(obstacle, p), jacobian), target - clearance);
-      }
-    }
-  }
-  for (int i = 0; i <= n; ++i) {
-    for (int j = i + 2; j <= n; ++j) {
-      const Segment first = link_segment(ws, i), second = link_segment(ws, j);
-      const SegmentPairDistance pair = segment_segment_distance(first, second);
-      const double clearance = pair.distance - 2.0 * chain.radius;
-      if (clearance >= target + kNear) continue;
-      const Vec3 p = first.a + pair.s * (first.b - first.a), r = second.a + pair.t * (second.b - second.a);
-      if ((p - r).norm() < 1e-12) continue;
-      const Vec3 apart = (p - r).normalized();
-      Eigen::RowVectorXd row = rate_of(chain, ws, j, r, -apart, jacobian);
-      if (i > 0) row += rate_of(chain, ws, i, p, apart, jacobian);
-      out.add(row, target - clearance);
-    }
-  }
+  for (const ClearanceRow& row : clearance_rows(scene, ws, target + kNear)) out.add(row.rate, target - row.clearance);
   for (const Passage& passage : scene.passages) {
     const auto* wall = std::get_if<Wall>(&scene.obstacles[passage.obstacle].shape);
     if (wall == nullptr) continue;
@@ -112,8 +69,8 @@ FaultRows fault_rows(const Scene& scene, const KinematicsWorkspace& ws, double t
     // Heights on the base's side of the mid-plane: the proximal end's should be at least kAcross,
     // the distal end's at most -kAcross.
     const double height_a = (a - wall->center).dot(toward_base), height_b = (b - wall->center).dot(toward_base);
-    if (passage.link > 0) out.add(rate_of(chain, ws, passage.link, a, toward_base, jacobian), kAcross - height_a);
-    out.add(rate_of(chain, ws, passage.link, b, -toward_base, jacobian), kAcross + height_b);
+    if (passage.link > 0) out.add(rate_along(chain, ws, passage.link, a, toward_base, jacobian), kAcross - height_a);
+    out.add(rate_along(chain, ws, passage.link, b, -toward_base, jacobian), kAcross + height_b);
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "least_motion.hpp"
 
 #include "rrsim/geometry/clearance.hpp"
+#include "rrsim/kinematics/jacobian.hpp"
 
 #include <Eigen/Cholesky>
 
@@ -20,6 +21,55 @@ Vec3 distance_gradient(const Obstacle& obstacle, const Vec3& p) {
   }
   const double norm = g.norm();
   return norm > 1e-9 ? Vec3(g / norm) : Vec3::Zero();
+}
+
+Eigen::RowVectorXd rate_along(const Chain& chain, const KinematicsWorkspace& ws, int link, const Vec3& p,
+                           const Vec3& along, Eigen::MatrixXd& jacobian) {
+  const Vec3 a = ws.points[static_cast<std::size_t>(link)];
+  const Vec3 b = ws.points[static_cast<std::size_t>(link) + 1];
+  const double length = (b - a).norm();
+  const double s = length > 0.0 ? std::clamp((p - a).dot(b - a) / length, 0.0, length) : 0.0;
+  link_point_jacobian(chain, ws, link, s, jacobian);
+  return along.transpose() * jacobian.topRows(3);
+}
+
+std::vector<ClearanceRow> clearance_rows(const Scene& scene, const KinematicsWorkspace& ws, double within) {
+  constexpr int kPieces = 6;
+  const Chain& chain = scene.robot;
+  const int n = chain.dof();
+  Eigen::MatrixXd jacobian(6, n);
+  std::vector<ClearanceRow> rows;
+  for (int link = 1; link <= n; ++link) {
+    const Segment segment = link_segment(ws, link);
+    for (const NamedObstacle& named : scene.obstacles) {
+      const Obstacle& obstacle = named.shape;
+      if (keeps_distance(segment, obstacle, within + chain.radius)) continue;
+      for (int piece = 0; piece < kPieces; ++piece) {
+        const Vec3 from = segment.a + (piece / double(kPieces)) * (segment.b - segment.a);
+        const Vec3 to = segment.a + ((piece + 1) / double(kPieces)) * (segment.b - segment.a);
+        const SegmentDistance closest = signed_distance(Segment{from, to}, obstacle);
+        const double clearance = closest.distance - chain.radius;
+        if (clearance >= within) continue;
+        const Vec3 p = from + closest.t * (to - from);
+        rows.push_back({rate_along(chain, ws, link, p, distance_gradient(obstacle, p), jacobian), clearance, false});
+      }
+    }
+  }
+  for (int i = 0; i <= n; ++i) {
+    for (int j = i + 2; j <= n; ++j) {
+      const Segment first = link_segment(ws, i), second = link_segment(ws, j);
+      const SegmentPairDistance pair = segment_segment_distance(first, second);
+      const double clearance = pair.distance - 2.0 * chain.radius;
+      if (clearance >= within) continue;
+      const Vec3 p = first.a + pair.s * (first.b - first.a), r = second.a + pair.t * (second.b - second.a);
+      if ((p - r).norm() < 1e-12) continue;
+      const Vec3 apart = (p - r).normalized();
+      Eigen::RowVectorXd rate = rate_along(chain, ws, j, r, -apart, jacobian);
+      if (i > 0) rate += rate_along(chain, ws, i, p, apart, jacobian);
+      rows.push_back({rate, clearance, true});
+    }
+  }
+  return rows;
 }
 
 /// The least-norm dq with rows * dq >= lower; false where no dq meets every row. Solved in its

@@ -2,7 +2,6 @@
 
 #include "least_motion.hpp"
 
-#include "rrsim/geometry/clearance.hpp"
 #include "rrsim/kinematics/forward_kinematics.hpp"
 
 #include <Eigen/Core>
@@ -17,58 +16,19 @@ namespace rrsim::detail {
 bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
   const Chain& chain = scene_.robot;
   const int n = chain.dof();
-  // Rows, for the linearised distances within kNear of the room asked (and a little more, so
-  // that the step clears it): each one's rate along the joints. Where a link is near an
-  // obstacle, one row at the closest point of each kPieces-th of it (a link that turns in an
-  // opening meets its rim elsewhere than where it is closest now); where two links are near each
-  // other, one at their closest points.
+  // Rows, for the linearised clearances within kNear of the room asked (and a little more, so
+  // that the step clears it): each one's rate along the joints (clearance_rows()).
   constexpr double kNear = 0.01;
-  constexpr int kPieces = 6;
   constexpr double kMaxPointMove = 0.01;
   const double want = scene_.solver.margin + options_.free_clearance;
   const double aim = want + 0.25 * options_.free_clearance;
   const double before = clearance;
   for (int iteration = 0; iteration < 4 && clearance < want; ++iteration) {
     forward_kinematics(chain, ws_, q);
-    std::vector<Eigen::RowVectorXd> rows;
-    std::vector<double> distance;
-    for (int link = 1; link <= n; ++link) {
-      const Segment segment = link_segment(ws_, link);
-      for (const NamedObstacle& named : scene_.obstacles) {
-        const Obstacle& obstacle = named.shape;
-        if (keeps_distance(segment, obstacle, aim + kNear + chain.radius)) continue;
-        for (int piece = 0; piece < kPieces; ++piece) {
-          const Vec3 from = segment.a + (piece / double(kPieces)) * (segment.b - segment.a);
-          const Vec3 to = segment.a + ((piece + 1) / double(kPieces)) * (segment.b - segment.a);
-          const SegmentDistance closest = signed_distance(Segment{from, to}, obstacle);
-          if (closest.distance - chain.radius >= aim + kNear) continue;
-          const Vec3 p = from + closest.t * (to - from);
-          point_jacobian(link, p);
-          rows.push_back(distance_gradient(obstacle, p).transpose() * jacobian_);
-          distance.push_back(closest.distance - chain.radius);
-        }
-      }
-    }
-    const std::size_t obstacle_rows = rows.size();
-    if (obstacle_rows == 0) break;
-    for (int i = 0; i <= n; ++i) {
-      for (int j = i + 2; j <= n; ++j) {
-        const Segment first = link_segment(ws_, i), second = link_segment(ws_, j);
-        const SegmentPairDistance pair = segment_segment_distance(first, second);
-        if (pair.distance - 2.0 * chain.radius >= aim + kNear) continue;
-        const Vec3 p = first.a + pair.s * (first.b - first.a), r = second.a + pair.t * (second.b - second.a);
-        if ((p - r).norm() < 1e-12) continue;
-        const Vec3 apart = (p - r).normalized();
-        point_jacobian(i, p);
-        Eigen::RowVectorXd row = apart.transpose() * jacobian_;
-        point_jacobian(j, r);
-        row -= apart.transpose() * jacobian_;
-        rows.push_back(row);
-        distance.push_back(pair.distance - 2.0 * chain.radius);
-      }
-    }
+    const std::vector<ClearanceRow> rows = clearance_rows(scene_, ws_, aim + kNear);
+    if (std::none_of(rows.begin(), rows.end(), [](const ClearanceRow& r) { return !r.between_links; })) break;
     Eigen::MatrixXd J(static_cast<Eigen::Index>(rows.size()), n);
-    for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = rows[r];
+    for (std::size_t r = 0; r < rows.size(); ++r) J.row(static_cast<Eigen::Index>(r)) = rows[r].rate;
     // The least joint motion that brings every obstacle row to `level` (those above it may come
     // in to it) and keeps the link pairs from coming closer below the room: at the room aimed at
     // where it can, else at the highest level it can, found by halving (the rows can pull against
@@ -76,7 +36,8 @@ bool Planner::push_off(Eigen::VectorXd& q, double& clearance) {
     const auto lower_at = [&](double level) {
       Eigen::VectorXd lower(static_cast<Eigen::Index>(rows.size()));
       for (std::size_t r = 0; r < rows.size(); ++r) {
-        lower[static_cast<Eigen::Index>(r)] = r < obstacle_rows ? level - distance[r] : std::min(0.0, aim - distance[r]);
+        const double now = rows[r].clearance;
+        lower[static_cast<Eigen::Index>(r)] = rows[r].between_links ? std::min(0.0, aim - now) : level - now;
       }
       return lower;
     };
