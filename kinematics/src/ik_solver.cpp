@@ -330,8 +330,10 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
     if (!out.solutions.empty()) break;
   }
   if (out.solutions.empty() && !out.expired && nearest.size() > 0) polish_on_pose(scene, exact, nearest, options, out, refused);
-  // The last resort: the refused candidates moved, keeping the pose, until the test passes.
-  for (std::size_t r = 0; r < refused.size() && out.solutions.empty() && !options.deadline.expired(); ++r) {
+  // The last resort: the refused candidates moved, keeping the pose, until the test passes (not
+  // for the paper's pure sweeps, whose success the IK bench measures as the paper has it).
+  const bool repair = options.method != IkMethod::semi;
+  for (std::size_t r = 0; repair && r < refused.size() && out.solutions.empty() && !options.deadline.expired(); ++r) {
     const std::optional<Eigen::VectorXd> repaired = detail::repair_on_goal(scene, refused[r]);
     ++out.candidates;
     if (!repaired) continue;

@@ -155,8 +155,11 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
       result.failure = "no goal solution: " + goals.failure;
     }
   } else if (result.status != PathStatus::found && goals.expired) {
+    // The budget ran out solving the next level's goals, after paths were tried from the goals
+    // before it: still a part of planning the path.
     result.status = PathStatus::expired;
-    result.failure = goals.failure;
+    result.failure = "planning the path (no path from the " + std::to_string(tried) + (tried == 1 ? " goal" : " goals") +
+                     " tried; then, solving goals that keep more clearance: " + goals.failure + ")";
   }
   if (result.status == PathStatus::stuck && goals.own > 0) {
     std::ostringstream why;
