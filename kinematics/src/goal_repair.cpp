@@ -3,11 +3,10 @@
 #include "least_motion.hpp"
 
 #include "rrsim/kinematics/forward_kinematics.hpp"
-#include "rrsim/kinematics/jacobian.hpp"
+#include "rrsim/kinematics/newton_solver.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
 #include "rrsim/kinematics/validity.hpp"
 
-#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <algorithm>
@@ -20,23 +19,6 @@ namespace {
 constexpr double kNear = 0.01;         // rows for what is nearer than this to its target, metres
 constexpr double kMaxPointMove = 0.01; // metres of robot motion per step at most (motion_bound())
 constexpr double kAcross = 0.002;      // a passage's link ends this far on either side of its mid-plane
-
-/// Linear rows of the tool pose's error at ws (position, then rotation where the goal has one)
-/// and the error itself, to be driven to zero.
-void pose_rows(const Scene& scene, const KinematicsWorkspace& ws, Eigen::MatrixXd& J, Eigen::VectorXd& error) {
-  const Chain& chain = scene.robot;
-  Eigen::MatrixXd full(6, chain.dof());
-  tool_jacobian(chain, ws, full);
-  const bool rotation = scene.goal->rotation.has_value();
-  J = full.topRows(rotation ? 6 : 3);
-  error.resize(rotation ? 6 : 3);
-  error.head<3>() = ws.tool.translation() - scene.goal->position;
-  if (rotation) {
-    // The world rotation w that carries the tool's orientation R to the goal's: exp(w) R = R_goal.
-    const Eigen::AngleAxisd turn(*scene.goal->rotation * ws.tool.rotation().transpose());
-    error.tail<3>() = -turn.angle() * turn.axis();
-  }
-}
 
 /// The inequality rows of one step: rows * dq >= lower.
 struct FaultRows {
@@ -77,69 +59,54 @@ FaultRows fault_rows(const Scene& scene, const KinematicsWorkspace& ws, double t
 
 }  // namespace
 
-std::optional<Eigen::VectorXd> repair_on_goal(const Scene& scene, const Eigen::VectorXd& q_in, int max_steps) {
-  if (!scene.goal) return std::nullopt;
+std::optional<Eigen::VectorXd> repair_on_goal(const Scene& scene, const ConstraintEquations& pose,
+                                              const Eigen::VectorXd& q_in, int max_steps) {
+  if (pose.rows() == 0) return std::nullopt;  // no goal to keep
   const Chain& chain = scene.robot;
   const int n = chain.dof();
   const double target = std::max(scene.solver.margin, 0.0) + 0.25 * chain.radius;
   const std::vector<double> levers = motion_levers(chain);
   KinematicsWorkspace ws(chain);
-  Eigen::VectorXd q = q_in;
-  const auto clamp_limits = [&](Eigen::VectorXd& v) {
-    for (int i = 0; i < n; ++i) {
-      const JointLimit& limit = chain.limits[static_cast<std::size_t>(i)];
-      v[i] = std::clamp(v[i], limit.lower, limit.upper);
-    }
-  };
-  // The merit of a configuration: its largest fault, or its pose error where that is larger.
-  const auto merit = [&](const Eigen::VectorXd& v, FaultRows* rows, Eigen::MatrixXd* J, Eigen::VectorXd* error) {
-    forward_kinematics(chain, ws, v);
-    FaultRows found = fault_rows(scene, ws, target);
-    Eigen::MatrixXd pose_J;
-    Eigen::VectorXd pose_error;
-    pose_rows(scene, ws, pose_J, pose_error);
-    const double value = std::max(found.worst, pose_error.lpNorm<Eigen::Infinity>());
-    if (rows != nullptr) *rows = std::move(found);
-    if (J != nullptr) *J = pose_J;
-    if (error != nullptr) *error = pose_error;
-    return value;
-  };
-  // Once valid, Gauss-Newton steps on the pose alone take its error from the tolerance down to
-  // round-off, as the solver's other answers have it, while the configuration stays valid.
-  const auto polish = [&](Eigen::VectorXd v) {
-    for (int step = 0; step < 5; ++step) {
-      forward_kinematics(chain, ws, v);
-      Eigen::MatrixXd pose_J;
-      Eigen::VectorXd pose_error;
-      pose_rows(scene, ws, pose_J, pose_error);
-      if (pose_error.lpNorm<Eigen::Infinity>() < 1e-12) break;
-      Eigen::VectorXd trial = v - pose_J.jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(pose_error);
-      clamp_limits(trial);
-      const ValidityReport report = check_configuration(scene, ws, trial);
-      if (!report.valid || std::max(report.position_error, report.orientation_error) >= pose_error.lpNorm<Eigen::Infinity>()) break;
-      v = trial;
-    }
-    return v;
-  };
-  for (int step = 0; step < max_steps; ++step) {
-    if (check_configuration(scene, ws, q).valid) return polish(q);
+  // At the configuration in ws: the fault rows, the pose rows and error, and the merit (the
+  // largest fault, or the pose error where that is larger).
+  struct State {
     FaultRows faults;
-    Eigen::MatrixXd pose_J;
-    Eigen::VectorXd pose_error;
-    const double now = merit(q, &faults, &pose_J, &pose_error);
+    Eigen::VectorXd error;
+    Eigen::MatrixXd J;
+    double merit = 0.0;
+  };
+  const auto evaluate = [&]() {
+    State state{fault_rows(scene, ws, target), Eigen::VectorXd(pose.rows()), Eigen::MatrixXd(pose.rows(), n), 0.0};
+    evaluate_residual(pose, ws, state.error);
+    evaluate_jacobian(pose, chain, ws, state.J);
+    state.merit = std::max(state.faults.worst, state.error.lpNorm<Eigen::Infinity>());
+    return state;
+  };
+  // Once valid, Newton on the pose alone takes its error from the tolerance down to the solver's
+  // (1e-9), as its other answers have it, where that stays valid.
+  const auto polish = [&](const Eigen::VectorXd& v) {
+    NewtonWorkspace newton(chain, pose);
+    NewtonOptions options;
+    options.max_iterations = 10;
+    const SolveResult polished = solve_newton(chain, pose, newton, v, options);
+    return check_configuration(scene, ws, polished.q).valid ? polished.q : v;
+  };
+  Eigen::VectorXd q = q_in;
+  for (int step = 0; step < max_steps; ++step) {
+    if (check_configuration(scene, ws, q).valid) return polish(q);  // leaves ws at q
+    const State now = evaluate();
     // dq = correction + null * z: the correction cancels the pose error (least norm), the null
     // space keeps the pose; z is the least motion in it that meets the fault rows.
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(pose_J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::VectorXd correction = -svd.solve(pose_error);
-    const Eigen::Index rank = svd.rank();
-    const Eigen::MatrixXd null = svd.matrixV().rightCols(n - rank);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(now.J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::VectorXd correction = -svd.solve(now.error);
+    const Eigen::MatrixXd null = svd.matrixV().rightCols(n - svd.rank());
     Eigen::VectorXd dq = correction;
-    if (!faults.rows.empty() && null.cols() > 0) {
-      Eigen::MatrixXd rows(static_cast<Eigen::Index>(faults.rows.size()), n);
+    if (!now.faults.rows.empty() && null.cols() > 0) {
+      Eigen::MatrixXd rows(static_cast<Eigen::Index>(now.faults.rows.size()), n);
       Eigen::VectorXd lower(rows.rows());
-      for (std::size_t r = 0; r < faults.rows.size(); ++r) {
-        rows.row(static_cast<Eigen::Index>(r)) = faults.rows[r];
-        lower[static_cast<Eigen::Index>(r)] = faults.lower[r];
+      for (std::size_t r = 0; r < now.faults.rows.size(); ++r) {
+        rows.row(static_cast<Eigen::Index>(r)) = now.faults.rows[r];
+        lower[static_cast<Eigen::Index>(r)] = now.faults.lower[r];
       }
       lower -= rows * correction;
       Eigen::VectorXd z;
@@ -152,8 +119,12 @@ std::optional<Eigen::VectorXd> repair_on_goal(const Scene& scene, const Eigen::V
     bool improved = false;
     for (int halving = 0; halving < 4 && !improved; ++halving, dq *= 0.5) {
       Eigen::VectorXd trial = q + dq;
-      clamp_limits(trial);
-      if (merit(trial, nullptr, nullptr, nullptr) < now - 1e-9) {
+      for (int i = 0; i < n; ++i) {
+        const JointLimit& limit = chain.limits[static_cast<std::size_t>(i)];
+        trial[i] = std::clamp(trial[i], limit.lower, limit.upper);
+      }
+      forward_kinematics(chain, ws, trial);
+      if (evaluate().merit < now.merit - 1e-9) {
         q = trial;
         improved = true;
       }

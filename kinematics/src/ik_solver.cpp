@@ -160,11 +160,8 @@ namespace {
 /// solution on a robot with no redundancy to spare, although the openings' play allows one. The
 /// nearest candidate is then converged on the goal pose alone (Newton, from where it stopped; it
 /// moves little) and kept when the whole validity test passes (threading included).
-void polish_on_pose(const Scene& scene, const ConstraintEquations& exact, const Eigen::VectorXd& nearest,
+void polish_on_pose(const Scene& scene, const ConstraintEquations& pose, const Eigen::VectorXd& nearest,
                     const IkOptions& options, IkResult& out, std::vector<Eigen::VectorXd>& refused) {
-  ConstraintEquations pose = exact;
-  pose.passages.clear();
-  pose.contacts.clear();
   NewtonWorkspace newton(scene.robot, pose);
   NewtonOptions newton_options;
   newton_options.tolerance = options.tolerance;
@@ -185,6 +182,10 @@ void polish_on_pose(const Scene& scene, const ConstraintEquations& exact, const 
 void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult& out) {
   const Chain& chain = scene.robot;
   const ConstraintEquations exact = make_equations(scene);
+  // The goal's rows alone, for the candidates that converged only on the pose or must be repaired.
+  ConstraintEquations pose = exact;
+  pose.passages.clear();
+  pose.contacts.clear();
   // The paper's thick model puts a link exactly on the opening's axis; when the goal does not allow
   // that (the opening has play), the thin model (the link's line through the centre) is tried next.
   ConstraintEquations relaxed = exact;
@@ -329,12 +330,12 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
     // --all enumerates the branches of the first initial value; the others are only fallbacks.
     if (!out.solutions.empty()) break;
   }
-  if (out.solutions.empty() && !out.expired && nearest.size() > 0) polish_on_pose(scene, exact, nearest, options, out, refused);
+  if (out.solutions.empty() && !out.expired && nearest.size() > 0) polish_on_pose(scene, pose, nearest, options, out, refused);
   // The last resort: the refused candidates moved, keeping the pose, until the test passes (not
   // for the paper's pure sweeps, whose success the IK bench measures as the paper has it).
   const bool repair = options.method != IkMethod::semi;
   for (std::size_t r = 0; repair && r < refused.size() && out.solutions.empty() && !options.deadline.expired(); ++r) {
-    const std::optional<Eigen::VectorXd> repaired = detail::repair_on_goal(scene, refused[r]);
+    const std::optional<Eigen::VectorXd> repaired = detail::repair_on_goal(scene, pose, refused[r]);
     ++out.candidates;
     if (!repaired) continue;
     IkSolution solution;
