@@ -209,7 +209,11 @@ std::optional<std::string> check_ply(const std::filesystem::path& file, std::uin
     }
   }
   if (end == std::string::npos) return "PLY header without an end_header line in its first MiB (truncated or not a PLY)";
-  std::istringstream lines(head.substr(0, end));
+  // assimp ends a header line at CR, NUL and form feed as well as at LF ("property float y\rproperty
+  // float z" declares two properties to it), so the lines are split where it splits them.
+  std::string header = head.substr(0, end);
+  std::replace_if(header.begin(), header.end(), [](char c) { return c == '\r' || c == '\0' || c == '\f'; }, '\n');
+  std::istringstream lines(header);
   std::string line;
   bool binary = false;
   std::vector<PlyElement> elements;
