@@ -28,6 +28,7 @@ rrsim_add_layer(kinematics
     src/path_planner.cpp
     src/path_search.cpp
     src/pull_back.cpp
+    src/slide_back.cpp
     src/body_tracking.cpp
     src/path_shortcut.cpp
     src/least_motion.cpp

@@ -108,7 +108,9 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
         << " as planned), " << path.orientation_wrist_step * 180.0 / M_PI << " deg over one segment\n";
   }
   if (path.attempt > 0 && path.method == "pull-back") {
-    out << "  found by the pull-back's retry " << path.attempt << " (stats.attempt): the attempts before it were stuck\n";
+    out << "  found by the pull-back's retry " << path.attempt
+        << (path.retraction == Retraction::least_motion ? ", by least motion with no track followed" : "")
+        << " (stats.attempt): the attempts before it were stuck\n";
   } else if (path.attempt > 0) {
     out << "  found by the middle configurations after every attempt of the pull-back was stuck\n";
   }

@@ -163,6 +163,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   }
   PathResult result;
   result.method = to_string(options.method);
+  result.retraction = options.retraction;
   detail::Planner planner(scene, options);
   if (!planner.valid(*scene.start)) throw std::invalid_argument("the start configuration is not valid");
   const Eigen::VectorXd& start = *scene.start;
@@ -170,7 +171,9 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   bool found = false;
   if (options.method == PathMethod::pull_back) {
     std::vector<Eigen::VectorXd> retraction;
-    if (planner.pull_back(goal_q, retraction)) {
+    const bool back = options.retraction == Retraction::least_motion ? planner.slide_back(goal_q, retraction)
+                                                                     : planner.pull_back(goal_q, retraction);
+    if (back) {
       std::vector<Eigen::VectorXd> link;
       bool linked = planner.relax(retraction.back(), start, link);
       if (!linked && !planner.expired() && options.tree_checks > 0) {
@@ -321,6 +324,17 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   PathOptions lagging_steady = lagging;
   lagging_steady.previous_pull = std::max(0.1, options.previous_pull);
   retries.push_back(lagging_steady);
+  // Last, no track at all: the least joint motion that feeds the body back through every wall it
+  // crosses, keeping its clearance, and then that feeding the first wall alone. Where the few
+  // joints before a wall near the base cannot feed the body along its track, the body beyond can
+  // often make way by moves no track would allow (generated seeds 1023, 1355 and 1807).
+  if (!options.retry_by_least_motion) return retries;
+  PathOptions least_motion = options;
+  least_motion.retraction = Retraction::least_motion;
+  least_motion.later_feed = 1.0;
+  retries.push_back(least_motion);
+  least_motion.later_feed = 0.0;
+  retries.push_back(least_motion);
   return retries;
 }
 

@@ -87,6 +87,15 @@ class Planner {
   /// The pull-back from `goal`: the retraction waypoints, goal first.
   bool pull_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd>& out);
 
+  /// The pull-back by least motion (PathOptions::retraction least_motion): from `goal`, steps of
+  /// the least joint motion under which the body's first crossing of a wall moves back along the
+  /// body (the later crossings by PathOptions::later_feed of it) while every link keeps a
+  /// millimetre above the margin from the obstacles and the other links and every joint stays off
+  /// its limits, each moving no robot point more than 2 cm and proven; until the body crosses no
+  /// wall. No track is followed: the body goes where the clearance lets it. The retraction
+  /// waypoints, goal first (slide_back.cpp).
+  bool slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd>& out);
+
   /// The retraction the arm follows best with joint held_joint_ held at turned[held_joint_]: a
   /// golden-section search over d in [from, from + 2 step] (each trial a track() from `turned`);
   /// the configuration reached there into `reached_q`.

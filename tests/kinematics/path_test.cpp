@@ -211,19 +211,22 @@ TEST(PathPlanner, PullBackLetsTheBodyLagFurtherWhereNothingElsePasses) {
 }
 
 // Goals with room (PathOptions::extra_goal_clearances): on generated seeds 308 (a thin hole, a
-// thick gap) and 334 (a thin and a thick hole, a pillar by the base) no path comes back from the
-// scene's own goal solutions, which keep the margin and little more; the same pose solved again
+// thick gap) and 334 (a thin and a thick hole, a pillar by the base) no attempt that follows the
+// body's track comes back from the scene's own goal solutions, which keep the margin and little
+// more (the retries by least motion do, so they are left out here); the same pose solved again
 // keeping more clearance is planned, by the pull-back, and its goal has that clearance.
 TEST(PathPlanner, GoalSolvedAgainWithRoomWhereTheScenesOwnLeaveNone) {
   for (const std::uint64_t seed : {308u, 334u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
     const Scene scene = generate_feasible_scene(seed).scene;
-    PathOptions own_only;
+    PathOptions track_only;
+    track_only.retry_by_least_motion = false;
+    PathOptions own_only = track_only;
     own_only.extra_goal_clearances.clear();
     const PathResult own = plan_path(scene, own_only);
     EXPECT_EQ(own.status, PathStatus::stuck);
     EXPECT_EQ(own.failure.find("more solved again"), std::string::npos) << own.failure;
-    const PathResult path = expect_valid_path(scene, PathOptions{});
+    const PathResult path = expect_valid_path(scene, track_only);
     if (path.waypoints.empty()) continue;
     EXPECT_EQ(path.method, "pull-back");
     EXPECT_GT(path.goal_extra_clearance, 0.0);
@@ -293,12 +296,12 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   EXPECT_NEAR(stuck_after(first.failure), first.stuck_retraction_length, 1e-3 * first.stuck_retraction_length);
   EXPECT_NEAR(stuck_after(furthest.failure), furthest.stuck_retraction_length, 1e-3 * furthest.stuck_retraction_length);
   const std::string which = furthest.attempt == 0 ? "the first" : "retry " + std::to_string(furthest.attempt);
-  EXPECT_NE(furthest.failure.find("(the furthest of the pull-back's 11 attempts on this goal: " + which + ")"),
+  EXPECT_NE(furthest.failure.find("(the furthest of the pull-back's 13 attempts on this goal: " + which + ")"),
             std::string::npos)
       << furthest.failure;
   EXPECT_EQ(first.failure.find("the furthest"), std::string::npos) << first.failure;
   EXPECT_EQ(furthest.failure.rfind(furthest.stuck_reason, 0), 0u) << furthest.stuck_reason;
-  EXPECT_NE(furthest.stuck_reason.find("the furthest of the pull-back's 11 attempts"), std::string::npos);
+  EXPECT_NE(furthest.stuck_reason.find("the furthest of the pull-back's 13 attempts"), std::string::npos);
   ASSERT_FALSE(furthest.stuck_retraction.empty());
   EXPECT_EQ(furthest.stuck_retraction.front(), goals.solutions.front().q);
 
@@ -324,6 +327,51 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   // The route is no shorter than the straight way; a middle configuration keeps the tool within
   // the IK tolerance of its route point.
   EXPECT_LE(tool_back, back.stuck_retraction_length + MiddleConfigurationOptions{}.ik_tolerance);
+}
+
+// Generated seeds 1023, 1355 and 1807 (a thin hole threaded by L4 near the base, a hole or gap
+// beyond; 10 to 16 joints): every attempt that follows the body's track gets stuck, lagging in the
+// wall by the base, and so do the middle configurations. The least-motion retraction (the last two
+// retries, PathResult::attempt 11 and 12) feeds the body back out of every wall while it keeps its
+// clearance, and the path is proven as every other. On six's first goal the least motion alone is
+// stuck (L5 against the pillar, L4 against the thin hole's rim); it says how far it fed, and keeps
+// the retraction it proved.
+TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
+  for (const std::uint64_t seed : {1023u, 1355u, 1807u}) {
+    SCOPED_TRACE("generated seed " + std::to_string(seed));
+    const Scene scene = generate_feasible_scene(seed).scene;
+    PathOptions options;
+    options.fallback_to_waypoints = false;
+    const PathResult path = expect_valid_path(scene, options);
+    EXPECT_EQ(path.method, "pull-back");
+    EXPECT_EQ(path.retraction, Retraction::least_motion);
+    EXPECT_GE(path.attempt, 11);
+    EXPECT_LE(path.attempt, 12);
+    PathOptions track_only = options;
+    track_only.retry_by_least_motion = false;
+    EXPECT_EQ(plan_path(scene, track_only).status, PathStatus::stuck);
+  }
+  const Scene six = load_sample("six");
+  IkOptions ik;
+  ik.all = true;
+  const IkResult goals = solve_ik(six, ik);
+  ASSERT_FALSE(goals.solutions.empty()) << goals.failure;
+  PathOptions least_motion;
+  least_motion.retraction = Retraction::least_motion;
+  least_motion.retry = false;
+  least_motion.fallback_to_waypoints = false;
+  const PathResult stuck = plan_path(six, goals.solutions.front().q, least_motion);
+  ASSERT_EQ(stuck.status, PathStatus::stuck);
+  EXPECT_NE(stuck.failure.find(" m of retraction by least motion, the body still through thin_hole"), std::string::npos)
+      << stuck.failure;
+  EXPECT_NEAR(stuck_after(stuck.failure), stuck.stuck_retraction_length, 1e-3 * stuck.stuck_retraction_length + 1e-6);
+  ASSERT_GE(stuck.stuck_retraction.size(), 2u);
+  EXPECT_EQ(stuck.stuck_retraction.front(), goals.solutions.front().q);
+  KinematicsWorkspace ws(six.robot);
+  for (std::size_t k = 0; k + 1 < stuck.stuck_retraction.size(); ++k) {
+    const MotionCheck check = check_motion(six, ws, stuck.stuck_retraction[k + 1], stuck.stuck_retraction[k]);
+    ASSERT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
+  }
 }
 
 /// Options planning the waypoints themselves, stopping at each (no blended trajectory).

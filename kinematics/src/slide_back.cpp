@@ -1,0 +1,162 @@
+#include "least_motion.hpp"
+#include "path_search.hpp"
+
+#include "rrsim/geometry/clearance.hpp"
+#include "rrsim/kinematics/forward_kinematics.hpp"
+#include "rrsim/kinematics/validity.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <variant>
+
+namespace rrsim::detail {
+namespace {
+
+constexpr double kFeed = 0.004;              // metres of feed asked of a step at most
+constexpr double kLeastFeed = kFeed / 128.0; // below this a step that finds no motion means stuck
+constexpr double kPointMove = 0.02;          // metres of robot motion per step at most (motion_bound())
+constexpr double kRoom = 0.001;              // metres above the margin every link keeps
+constexpr double kNear = 0.01;               // rows for what is nearer than this to that room
+constexpr double kLift = 0.002;              // metres a row below the room is asked to rise per step at most
+constexpr double kLimitRoom = 0.01;          // radians every joint keeps from its limits
+constexpr int kMaxSteps = 20000;
+
+/// Where the body (FK in ws) first crosses a wall's mid-plane inside its extent, from J1 on: the
+/// arc from J1 there and the rate of that arc along the joints; found false when it does not.
+struct FeedRow {
+  bool found = false;
+  std::size_t obstacle = 0;
+  double arc = 0.0;
+  Eigen::RowVectorXd rate;
+};
+
+FeedRow feed_row(const Scene& scene, const KinematicsWorkspace& ws, std::size_t obstacle, Eigen::MatrixXd& jacobian) {
+  const Chain& chain = scene.robot;
+  const Wall& wall = std::get<Wall>(scene.obstacles[obstacle].shape);
+  FeedRow row;
+  row.obstacle = obstacle;
+  double arc = 0.0;
+  for (int link = 1; link <= chain.dof(); ++link) {
+    const Vec3& a = ws.points[static_cast<std::size_t>(link)];
+    const Vec3& b = ws.points[static_cast<std::size_t>(link) + 1];
+    const double length = chain.lengths[static_cast<std::size_t>(link)];
+    const double sa = wall.normal.dot(a - wall.center), sb = wall.normal.dot(b - wall.center);
+    if ((sa < 0.0) != (sb < 0.0)) {
+      const double f = sa / (sa - sb);
+      if (inside_extent(wall, a + f * (b - a))) {
+        // f = sa / (sa - sb): df = (sa dsb - sb dsa) / (sa - sb)^2, with ds the normal rate of each end.
+        const Eigen::RowVectorXd rate_a = rate_along(chain, ws, link, a, wall.normal, jacobian);
+        const Eigen::RowVectorXd rate_b = rate_along(chain, ws, link, b, wall.normal, jacobian);
+        row.found = true;
+        row.arc = arc + f * length;
+        row.rate = length * (sa * rate_b - sb * rate_a) / ((sa - sb) * (sa - sb));
+        return row;
+      }
+    }
+    arc += length;
+  }
+  return row;
+}
+
+}  // namespace
+
+bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd>& out) {
+  const Chain& chain = scene_.robot;
+  const int n = chain.dof();
+  const double room = std::max(scene_.solver.margin, 0.0) + kRoom;
+  Eigen::MatrixXd jacobian(6, n);
+  std::vector<std::size_t> walls;
+  for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
+    if (std::holds_alternative<Wall>(scene_.obstacles[o].shape)) walls.push_back(o);
+  }
+  out.push_back(goal);
+  Eigen::VectorXd q = goal;
+  double fed = 0.0;  // metres the first crossing has moved back along the body, summed over the steps
+  std::string problem;
+  stuck_retraction_ = 0.0;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    report("sliding back, " + std::to_string(step) + " steps");
+    if (out_of_time()) return false;
+    forward_kinematics(chain, ws_, q);
+    std::vector<FeedRow> feeds;
+    for (const std::size_t o : walls) {
+      FeedRow row = feed_row(scene_, ws_, o, jacobian);
+      if (row.found) feeds.push_back(std::move(row));
+    }
+    if (feeds.empty()) {
+      stuck_retraction_ = fed;
+      return true;  // the body crosses no wall any more
+    }
+    std::sort(feeds.begin(), feeds.end(), [](const FeedRow& a, const FeedRow& b) { return a.arc < b.arc; });
+    // rows * dq >= lower: every link keeps the room (or rises towards it), every joint its room
+    // from its limits, the first crossing moves back along the body by `feed` and the later ones
+    // by later_feed of it.
+    const std::vector<ClearanceRow> clearances = clearance_rows(scene_, ws_, room + kNear);
+    const auto m = static_cast<Eigen::Index>(clearances.size() + 2 * static_cast<std::size_t>(n) + feeds.size());
+    Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(m, n);
+    Eigen::VectorXd lower(m);
+    Eigen::Index r = 0;
+    for (const ClearanceRow& row : clearances) {
+      rows.row(r) = row.rate;
+      lower[r++] = std::min(room - row.clearance, kLift);
+    }
+    for (int i = 0; i < n; ++i) {
+      const JointLimit& limit = chain.limits[static_cast<std::size_t>(i)];
+      rows(r, i) = 1.0;
+      lower[r++] = limit.lower + kLimitRoom - q[i];
+      rows(r, i) = -1.0;
+      lower[r++] = q[i] - limit.upper + kLimitRoom;
+    }
+    const Eigen::Index first_feed = r;
+    for (const FeedRow& feed : feeds) rows.row(r++) = feed.rate;
+    Eigen::VectorXd dq;
+    bool met = false;
+    for (double feed = kFeed; feed >= kLeastFeed && !met; feed *= 0.5) {
+      lower[first_feed] = feed;
+      for (Eigen::Index k = first_feed + 1; k < m; ++k) lower[k] = options_.later_feed * feed;
+      met = least_motion_meeting(rows, lower, dq);
+    }
+    if (!met) {
+      problem = "no joint motion feeds the body back through " + scene_.obstacles[feeds.front().obstacle].name +
+                " while every link keeps " + std::to_string(kRoom * 1000.0).substr(0, 3) + " mm of clearance";
+      break;
+    }
+    const double reach = motion_bound(levers_, Eigen::VectorXd::Zero(n), dq);
+    if (!std::isfinite(reach) || reach <= 0.0) break;
+    if (reach > kPointMove) dq *= kPointMove / reach;
+    bool moved = false;
+    for (int halving = 0; halving < 4 && !moved; ++halving, dq *= 0.5) {
+      Eigen::VectorXd next = q + dq;
+      clamp_limits(next);
+      const MotionCheck check = proofs_.certify(scene_, ws_, next, q, search_motion_);  // as the final path runs it
+      if (!check.valid) {
+        problem = check.problem;
+        continue;
+      }
+      fed += feeds.front().rate.dot(next - q);
+      out.push_back(next);
+      q = next;
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  if (problem.empty()) problem = "it took " + std::to_string(kMaxSteps) + " steps without leaving the walls";
+  forward_kinematics(chain, ws_, q);
+  std::ostringstream why;
+  why.precision(3);
+  why << "pull-back stuck after " << fed << " m of retraction by least motion, the body still through";
+  const char* separator = " ";
+  for (const std::size_t o : walls) {
+    if (!feed_row(scene_, ws_, o, jacobian).found) continue;
+    why << separator << scene_.obstacles[o].name;
+    separator = ", ";
+  }
+  why << ": " << problem;
+  stuck_ = why.str();
+  stuck_retraction_ = fed;
+  return false;
+}
+
+}  // namespace rrsim::detail
