@@ -33,6 +33,14 @@ Scene load_sample(const char* name) {
   return load_scene(std::string(RRSIM_SOURCE_DIR) + "/samples/" + name + ".yaml");
 }
 
+/// Every goal solution of `scene` (solve_ik with `all`, at most `candidates` combinations).
+IkResult goal_solutions(const Scene& scene, int candidates = IkOptions{}.max_candidates) {
+  IkOptions ik;
+  ik.all = true;
+  ik.max_candidates = candidates;
+  return solve_ik(scene, ik);
+}
+
 /// Plans with `options` and checks the path; returns it (empty when planning failed).
 PathResult expect_valid_path(const Scene& scene, const PathOptions& options) {
   const PathResult path = plan_path(scene, options);
@@ -197,16 +205,23 @@ TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
 // to 10) is stuck, and one of those feeds it through; the path is proven as every other. (Seed
 // 711, chosen with them, is planned by attempt 6 since the straightening keeps free clearance:
 // that attempt came back through every wall before and found no connection to the start.)
+/// Plans generated seed `seed` by the pull-back alone (no middle configurations) and checks the
+/// path, and that attempt first..last of its goal found it.
+PathResult expect_pulled_back_by(std::uint64_t seed, int first, int last) {
+  const Scene scene = generate_feasible_scene(seed).scene;
+  PathOptions options;
+  options.fallback_to_waypoints = false;
+  const PathResult path = expect_valid_path(scene, options);
+  EXPECT_EQ(path.method, "pull-back");
+  EXPECT_GE(path.attempt, first);
+  EXPECT_LE(path.attempt, last);
+  return path;
+}
+
 TEST(PathPlanner, PullBackLetsTheBodyLagFurtherWhereNothingElsePasses) {
   for (const std::uint64_t seed : {809u, 727u, 405u, 230u, 1310u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
-    const Scene scene = generate_feasible_scene(seed).scene;
-    PathOptions options;
-    options.fallback_to_waypoints = false;
-    const PathResult path = expect_valid_path(scene, options);
-    EXPECT_EQ(path.method, "pull-back");
-    EXPECT_GE(path.attempt, 8);
-    EXPECT_LE(path.attempt, 10);
+    expect_pulled_back_by(seed, 8, 10);
   }
 }
 
@@ -279,9 +294,7 @@ double stuck_after(const std::string& failure) {
 // attempt's, the message names it and says how far, as the kept retraction does.
 TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   const Scene scene = load_sample("six");
-  IkOptions ik;
-  ik.all = true;
-  const IkResult goals = solve_ik(scene, ik);
+  const IkResult goals = goal_solutions(scene);
   ASSERT_FALSE(goals.solutions.empty()) << goals.failure;
   PathOptions options;
   options.fallback_to_waypoints = false;
@@ -339,22 +352,14 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
 TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
   for (const std::uint64_t seed : {1023u, 1355u, 1807u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
-    const Scene scene = generate_feasible_scene(seed).scene;
-    PathOptions options;
-    options.fallback_to_waypoints = false;
-    const PathResult path = expect_valid_path(scene, options);
-    EXPECT_EQ(path.method, "pull-back");
-    EXPECT_EQ(path.retraction, Retraction::least_motion);
-    EXPECT_GE(path.attempt, 11);
-    EXPECT_LE(path.attempt, 12);
-    PathOptions track_only = options;
+    EXPECT_EQ(expect_pulled_back_by(seed, 11, 12).retraction, Retraction::least_motion);
+    PathOptions track_only;
+    track_only.fallback_to_waypoints = false;
     track_only.retry_by_least_motion = false;
-    EXPECT_EQ(plan_path(scene, track_only).status, PathStatus::stuck);
+    EXPECT_EQ(plan_path(generate_feasible_scene(seed).scene, track_only).status, PathStatus::stuck);
   }
   const Scene six = load_sample("six");
-  IkOptions ik;
-  ik.all = true;
-  const IkResult goals = solve_ik(six, ik);
+  const IkResult goals = goal_solutions(six);
   ASSERT_FALSE(goals.solutions.empty()) << goals.failure;
   PathOptions least_motion;
   least_motion.retraction = Retraction::least_motion;
@@ -1043,10 +1048,7 @@ TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
   for (const char* name : {"paper12", "paper14", "six"}) {
     const Scene scene = load_sample(name);
     KinematicsWorkspace ws(scene.robot);
-    IkOptions ik;
-    ik.all = true;
-    ik.max_candidates = 4;
-    const IkResult goals = solve_ik(scene, ik);
+    const IkResult goals = goal_solutions(scene, 4);
     ASSERT_FALSE(goals.solutions.empty()) << name;
     std::mt19937_64 rng(7);
     std::normal_distribution<double> noise(0.0, 1.0);
@@ -1119,10 +1121,7 @@ TEST(MotionCertificate, NeverProvesAMotionThatDenseSamplingRefutes) {
 TEST(MotionCertificate, KeepsTheClearanceAskedOrRefusesTheMotion) {
   const Scene scene = load_sample("paper14");
   KinematicsWorkspace ws(scene.robot);
-  IkOptions ik;
-  ik.all = true;
-  ik.max_candidates = 4;
-  const IkResult goals = solve_ik(scene, ik);
+  const IkResult goals = goal_solutions(scene, 4);
   ASSERT_FALSE(goals.solutions.empty());
   constexpr double kKeep = 0.003;
   const MotionOptions keeping{.clearance = kKeep};
