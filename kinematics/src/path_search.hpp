@@ -89,8 +89,8 @@ class Planner {
 
   /// The pull-back by least motion (PathOptions::retraction least_motion): from `goal`, steps of
   /// the least joint motion under which the body's first crossing of a wall moves back along the
-  /// body (the later crossings by PathOptions::later_feed of it) while every link keeps a
-  /// millimetre above the margin from the obstacles and the other links and every joint stays off
+  /// body (the later crossings by PathOptions::later_feed of it) while every link keeps 2 mm
+  /// (then, where no motion does, 1 mm) above the margin from the obstacles and the other links and every joint stays off
   /// its limits, each moving no robot point more than 2 cm and proven; until the body crosses no
   /// wall. No track is followed: the body goes where the clearance lets it. The retraction
   /// waypoints, goal first (slide_back.cpp).

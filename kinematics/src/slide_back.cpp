@@ -17,7 +17,8 @@ namespace {
 constexpr double kFeed = 0.004;              // metres of feed asked of a step at most
 constexpr double kLeastFeed = kFeed / 128.0; // below this a step that finds no motion means stuck
 constexpr double kPointMove = 0.02;          // metres of robot motion per step at most (motion_bound())
-constexpr double kRoom = 0.001;              // metres above the margin every link keeps
+constexpr double kRoom = 0.002;              // metres above the margin every link keeps, at first
+constexpr double kLeastRoom = 0.001;         // and at least, where no motion keeps more
 constexpr double kNear = 0.01;               // rows for what is nearer than this to that room
 constexpr double kLift = 0.002;              // metres a row below the room is asked to rise per step at most
 constexpr double kLimitRoom = 0.01;          // radians every joint keeps from its limits
@@ -65,7 +66,8 @@ FeedRow feed_row(const Scene& scene, const KinematicsWorkspace& ws, std::size_t 
 bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd>& out) {
   const Chain& chain = scene_.robot;
   const int n = chain.dof();
-  const double room = std::max(scene_.solver.margin, 0.0) + kRoom;
+  const double margin = std::max(scene_.solver.margin, 0.0);
+  double room = kRoom;  // above the margin
   Eigen::MatrixXd jacobian(6, n);
   std::vector<std::size_t> walls;
   for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
@@ -93,14 +95,14 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
     // rows * dq >= lower: every link keeps the room (or rises towards it), every joint its room
     // from its limits, the first crossing moves back along the body by `feed` and the later ones
     // by later_feed of it.
-    const std::vector<ClearanceRow> clearances = clearance_rows(scene_, ws_, room + kNear);
+    const std::vector<ClearanceRow> clearances = clearance_rows(scene_, ws_, margin + room + kNear);
     const auto m = static_cast<Eigen::Index>(clearances.size() + 2 * static_cast<std::size_t>(n) + feeds.size());
     Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(m, n);
     Eigen::VectorXd lower(m);
     Eigen::Index r = 0;
     for (const ClearanceRow& row : clearances) {
       rows.row(r) = row.rate;
-      lower[r++] = std::min(room - row.clearance, kLift);
+      lower[r++] = std::min(margin + room - row.clearance, kLift);
     }
     for (int i = 0; i < n; ++i) {
       const JointLimit& limit = chain.limits[static_cast<std::size_t>(i)];
@@ -118,9 +120,16 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
       for (Eigen::Index k = first_feed + 1; k < m; ++k) lower[k] = options_.later_feed * feed;
       met = least_motion_meeting(rows, lower, dq);
     }
+    if (!met && room > kLeastRoom) {
+      room = kLeastRoom;  // the same step again, keeping less from here on
+      --step;
+      continue;
+    }
     if (!met) {
-      problem = "no joint motion feeds the body back through " + scene_.obstacles[feeds.front().obstacle].name +
-                " while every link keeps " + std::to_string(kRoom * 1000.0).substr(0, 3) + " mm of clearance";
+      std::ostringstream what;
+      what << "no joint motion feeds the body back through " << scene_.obstacles[feeds.front().obstacle].name
+           << " while every link keeps " << 1000.0 * room << " mm of clearance";
+      problem = what.str();
       break;
     }
     const double reach = motion_bound(levers_, Eigen::VectorXd::Zero(n), dq);

@@ -34,8 +34,8 @@
 /// - Pull-back by least motion (PathOptions::retraction least_motion; the last two retries): no
 ///   track is followed. Each step is the least joint motion under which the body's first crossing
 ///   of a wall moves back along the body by up to 4 mm (the later crossings by later_feed of that:
-///   1, then 0), every link keeps 1 mm above the margin from the obstacles and from the other
-///   links, and every joint keeps 0.01 rad from its limits (linearised rows; the least-norm motion
+///   1, then 0), every link keeps 2 mm above the margin from the obstacles and from the other
+///   links (1 mm from the step on where no motion keeps 2), and every joint keeps 0.01 rad from its limits (linearised rows; the least-norm motion
 ///   that meets them, least_motion.hpp); it moves no robot point more than 2 cm and is proven, or
 ///   halved. It ends when the body crosses no wall, and connects to the start as above. Where the
 ///   few joints before a wall by the base cannot feed the body along its track, the body beyond can
