@@ -59,8 +59,8 @@ FaultRows fault_rows(const Scene& scene, const KinematicsWorkspace& ws, double t
 
 }  // namespace
 
-std::optional<Eigen::VectorXd> repair_on_goal(const Scene& scene, const ConstraintEquations& pose,
-                                              const Eigen::VectorXd& q_in, int max_steps) {
+std::optional<GoalRepair> repair_on_goal(const Scene& scene, const ConstraintEquations& pose,
+                                         const Eigen::VectorXd& q_in, int max_steps) {
   if (pose.rows() == 0) return std::nullopt;  // no goal to keep
   const Chain& chain = scene.robot;
   const int n = chain.dof();
@@ -84,16 +84,18 @@ std::optional<Eigen::VectorXd> repair_on_goal(const Scene& scene, const Constrai
   };
   // Once valid, Newton on the pose alone takes its error from the tolerance down to the solver's
   // (1e-9), as its other answers have it, where that stays valid.
-  const auto polish = [&](const Eigen::VectorXd& v) {
+  const auto polish = [&](const Eigen::VectorXd& v, int steps) {
     NewtonWorkspace newton(chain, pose);
     NewtonOptions options;
     options.max_iterations = 10;
     const SolveResult polished = solve_newton(chain, pose, newton, v, options);
-    return check_configuration(scene, ws, polished.q).valid ? polished.q : v;
+    if (!check_configuration(scene, ws, polished.q).valid) return GoalRepair{v, steps};
+    return GoalRepair{polished.q, steps + polished.iterations};
   };
   Eigen::VectorXd q = q_in;
-  for (int step = 0; step < max_steps; ++step) {
-    if (check_configuration(scene, ws, q).valid) return polish(q);  // leaves ws at q
+  int step = 0;
+  for (; step < max_steps; ++step) {
+    if (check_configuration(scene, ws, q).valid) return polish(q, step);  // leaves ws at q
     const State now = evaluate();
     // dq = correction + null * z: the correction cancels the pose error (least norm), the null
     // space keeps the pose; z is the least motion in it that meets the fault rows.
@@ -131,7 +133,7 @@ std::optional<Eigen::VectorXd> repair_on_goal(const Scene& scene, const Constrai
     }
     if (!improved) break;
   }
-  return check_configuration(scene, ws, q).valid ? std::optional<Eigen::VectorXd>(polish(q)) : std::nullopt;
+  return check_configuration(scene, ws, q).valid ? std::optional<GoalRepair>(polish(q, step)) : std::nullopt;
 }
 
 }  // namespace rrsim::detail

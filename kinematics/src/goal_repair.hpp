@@ -24,7 +24,11 @@ namespace rrsim::detail {
 /// each passage's link across its wall's mid-plane (its proximal end on the base's side); no robot
 /// point moves more than 1 cm a step. A step is kept where it lowers the largest fault, else
 /// halved; at most `max_steps`. The result passes the whole validity test.
-std::optional<Eigen::VectorXd> repair_on_goal(const Scene& scene, const ConstraintEquations& pose, const Eigen::VectorXd& q,
-                                              int max_steps = 60);
+struct GoalRepair {
+  Eigen::VectorXd q;
+  int iterations = 0;  ///< the repair's steps, then the Newton iterations of its polish on the pose
+};
+std::optional<GoalRepair> repair_on_goal(const Scene& scene, const ConstraintEquations& pose, const Eigen::VectorXd& q,
+                                         int max_steps = 60);
 
 }  // namespace rrsim::detail

@@ -335,12 +335,13 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   // for the paper's pure sweeps, whose success the IK bench measures as the paper has it).
   const bool repair = options.method != IkMethod::semi;
   for (std::size_t r = 0; repair && r < refused.size() && out.solutions.empty() && !options.deadline.expired(); ++r) {
-    const std::optional<Eigen::VectorXd> repaired = detail::repair_on_goal(scene, pose, refused[r]);
+    const std::optional<detail::GoalRepair> repaired = detail::repair_on_goal(scene, pose, refused[r]);
     ++out.candidates;
     if (!repaired) continue;
     IkSolution solution;
-    solution.q = *repaired;
-    solution.report = check_configuration(scene, ws, *repaired);
+    solution.q = repaired->q;
+    solution.iterations = repaired->iterations;
+    solution.report = check_configuration(scene, ws, repaired->q);
     solution.branch = "a refused candidate repaired on the goal pose";
     out.solutions.push_back(std::move(solution));
   }

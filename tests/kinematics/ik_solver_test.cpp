@@ -116,6 +116,7 @@ TEST(IkSolver, RefusedCandidateRepairedOnThePoseWhereNoJointIsLeftToSpare) {
   expect_valid_solutions(generated.scene, result, "generated seed 1875");
   ASSERT_FALSE(result.solutions.empty()) << result.failure;
   EXPECT_EQ(result.solutions.front().branch, "a refused candidate repaired on the goal pose");
+  EXPECT_GT(result.solutions.front().iterations, 0);  // the repair's steps and its polish on the pose
   KinematicsWorkspace ws(generated.scene.robot);
   const ValidityReport report = check_configuration(generated.scene, ws, result.solutions.front().q);
   ASSERT_EQ(report.passages.size(), 1u);
