@@ -22,6 +22,7 @@ constexpr double kLeastRoom = 0.001;         // and at least, where no motion ke
 constexpr double kNear = 0.01;               // rows for what is nearer than this to that room
 constexpr double kLift = 0.002;              // metres a row below the room is asked to rise per step at most
 constexpr double kLimitRoom = 0.01;          // radians every joint keeps from its limits
+constexpr double kMergedMove = 0.1;          // metres of robot motion a merged segment may span at most
 constexpr int kMaxSteps = 20000;
 
 /// Where the body (FK in ws) first crosses a wall's mid-plane inside its extent, from J1 on: the
@@ -145,7 +146,16 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
         continue;
       }
       fed += feeds.front().rate.dot(next - q);
-      out.push_back(next);
+      // The step replaces the last waypoint where the straight motion from the one before it is
+      // proven too (and moves no robot point more than kMergedMove): fewer, longer segments.
+      const std::size_t k = out.size();
+      const bool merged = k >= 2 && motion_bound(levers_, out[k - 2], next) <= kMergedMove &&
+                          proofs_.certify(scene_, ws_, next, out[k - 2], search_motion_).valid;
+      if (merged) {
+        out.back() = next;
+      } else {
+        out.push_back(next);
+      }
       q = next;
       moved = true;
     }
