@@ -147,10 +147,13 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
       }
       fed += feeds.front().rate.dot(next - q);
       // The step replaces the last waypoint where the straight motion from the one before it is
-      // proven too (and moves no robot point more than kMergedMove): fewer, longer segments.
+      // proven too, keeping the room (and moves no robot point more than kMergedMove): fewer,
+      // longer segments.
       const std::size_t k = out.size();
+      MotionOptions keeping = search_motion_;
+      keeping.clearance = 0.5 * room;
       const bool merged = k >= 2 && motion_bound(levers_, out[k - 2], next) <= kMergedMove &&
-                          proofs_.certify(scene_, ws_, next, out[k - 2], search_motion_).valid;
+                          proofs_.certify(scene_, ws_, next, out[k - 2], keeping).valid;
       if (merged) {
         out.back() = next;
       } else {
