@@ -134,7 +134,10 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
       break;
     }
     const double reach = motion_bound(levers_, Eigen::VectorXd::Zero(n), dq);
-    if (!std::isfinite(reach) || reach <= 0.0) break;
+    if (!std::isfinite(reach) || reach <= 0.0) {
+      problem = "the least motion that feeds it is no motion";
+      break;
+    }
     if (reach > kPointMove) dq *= kPointMove / reach;
     bool moved = false;
     for (int halving = 0; halving < 4 && !moved; ++halving, dq *= 0.5) {
@@ -147,7 +150,7 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
       }
       fed += feeds.front().rate.dot(next - q);
       // The step replaces the last waypoint where the straight motion from the one before it is
-      // proven too, keeping the room (and moves no robot point more than kMergedMove): fewer,
+      // proven too, keeping half the room (and moves no robot point more than kMergedMove): fewer,
       // longer segments.
       const std::size_t k = out.size();
       MotionOptions keeping = search_motion_;
