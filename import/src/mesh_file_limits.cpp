@@ -482,8 +482,10 @@ std::optional<std::string> refuse_before_reading(const std::filesystem::path& fi
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".stl") return check_stl(file, file_size, max_triangles);
   if (ext == ".ply" || head.rfind("ply", 0) == 0) return check_ply(file, file_size, max_triangles);
-  if (ext == ".dae" || lower_head.find("<collada") != std::string::npos) return check_collada(file, file_size);
+  // assimp asks its OFF reader before its Collada reader: an .off file that has "<collada" in it
+  // is read as OFF.
   if (ext == ".off") return check_off(file, file_size, max_triangles);
+  if (ext == ".dae" || lower_head.find("<collada") != std::string::npos) return check_collada(file, file_size);
   return std::nullopt;
 }
 

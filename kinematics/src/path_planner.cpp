@@ -331,6 +331,7 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   if (!options.retry_by_least_motion) return retries;
   PathOptions least_motion = options;
   least_motion.retraction = Retraction::least_motion;
+  least_motion.pull_joint = 0;  // every joint feeds; none pulls by itself
   least_motion.later_feed = 1.0;
   retries.push_back(least_motion);
   least_motion.later_feed = 0.0;
