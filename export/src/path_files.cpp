@@ -48,6 +48,8 @@ std::string path_json(const Scene& scene, const PathResult& path) {
     doc["stats"]["orientation_wrist_rad_per_m"] = path.orientation_wrist_rate;
     doc["stats"]["orientation_planned_wrist_rad_per_m"] = path.orientation_planned_wrist_rate;
   }
+  if (path.method == "pull-back")
+    doc["stats"]["retraction"] = path.retraction == Retraction::least_motion ? "least-motion" : "track";
   if (path.clearance_pushed > 0) doc["stats"]["clearance_before_push"] = path.clearance_before_push;
   if (!path.pull_joint_stop.empty()) {
     doc["stats"]["pull_joint"] = path.pull_joint;

@@ -94,6 +94,34 @@ bool inside_extent(const Wall& wall, const Vec3& p_W) {
   return std::abs(c.x()) <= wall.size.x() / 2 && std::abs(c.y()) <= wall.size.y() / 2;
 }
 
+MidPlaneCrossing first_mid_plane_crossing(const Wall& wall, std::span<const Vec3> points, CrossingSense sense,
+                                          std::span<const double> heights) {
+  const auto height = [&](std::size_t i) { return heights.empty() ? wall.normal.dot(points[i] - wall.center) : heights[i]; };
+  MidPlaneCrossing crossing;
+  if (points.empty()) return crossing;
+  const bool start_below = height(0) < 0.0;
+  double ha = height(0);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    const double hb = height(i + 1);
+    const bool below_a = ha < 0.0;
+    if (below_a != (hb < 0.0) && (sense == CrossingSense::either || below_a == start_below)) {
+      const double f = ha / (ha - hb);
+      const Vec3 x = points[i] + f * (points[i + 1] - points[i]);
+      if (inside_extent(wall, x)) {
+        crossing.found = true;
+        crossing.segment = i;
+        crossing.fraction = f;
+        crossing.height_a = ha;
+        crossing.height_b = hb;
+        crossing.point = x;
+        return crossing;
+      }
+    }
+    ha = hb;
+  }
+  return crossing;
+}
+
 bool is_thick(const Wall& wall, const Opening& opening, double link_radius) {
   switch (wall.model) {
     case WallModel::thin:

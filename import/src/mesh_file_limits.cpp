@@ -474,18 +474,19 @@ std::optional<std::string> refuse_before_reading(const std::filesystem::path& fi
     return "file of " + std::to_string(file_size) + " bytes exceeds the budget of " +
            std::to_string(byte_budget(max_triangles)) + " bytes for at most " + std::to_string(max_triangles) +
            " triangles";
+  // assimp picks its reader by the file's extension; only under a name no reader claims alone does
+  // it look at the content, where it recognises PLY and Collada.
   const std::string ext = lower_extension(file);
-  // assimp also recognises PLY and Collada by their content under any other name.
+  if (ext == ".stl") return check_stl(file, file_size, max_triangles);
+  if (ext == ".ply") return check_ply(file, file_size, max_triangles);
+  if (ext == ".off") return check_off(file, file_size, max_triangles);
+  if (ext == ".dae") return check_collada(file, file_size);
   const std::string head = read_prefix(file, 1024);
   std::string lower_head = head;
   std::transform(lower_head.begin(), lower_head.end(), lower_head.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext == ".stl") return check_stl(file, file_size, max_triangles);
-  if (ext == ".ply" || head.rfind("ply", 0) == 0) return check_ply(file, file_size, max_triangles);
-  // assimp asks its OFF reader before its Collada reader: an .off file that has "<collada" in it
-  // is read as OFF.
-  if (ext == ".off") return check_off(file, file_size, max_triangles);
-  if (ext == ".dae" || lower_head.find("<collada") != std::string::npos) return check_collada(file, file_size);
+  if (head.rfind("ply", 0) == 0) return check_ply(file, file_size, max_triangles);
+  if (lower_head.find("<collada") != std::string::npos) return check_collada(file, file_size);
   return std::nullopt;
 }
 

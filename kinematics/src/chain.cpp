@@ -52,6 +52,12 @@ void check_base(const Eigen::Isometry3d& base) {
 
 double Chain::reach() const { return std::accumulate(lengths.begin(), lengths.end(), 0.0); }
 
+double Chain::arc_to(int link, double fraction) const {
+  double arc = 0.0;
+  for (int i = 1; i < link; ++i) arc += lengths[static_cast<std::size_t>(i)];
+  return arc + fraction * lengths[static_cast<std::size_t>(link)];
+}
+
 std::vector<JointAxis> parse_composition(std::string_view text) {
   std::vector<JointAxis> axes;
   for (std::size_t i = 0; i < text.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
+#include <span>
 #include <sstream>
 #include <unordered_set>
 #include <utility>
@@ -23,20 +24,11 @@ constexpr double kReach = 0.01;
 /// Arc from J1 where links L1..L`last` first cross `wall`'s mid-plane inside its extent, going
 /// from J1's side to the other (ws: FK done), with the link it happens on; arc -1 when they do not.
 std::pair<double, int> crossing(const Wall& wall, const Chain& chain, const KinematicsWorkspace& ws, int last) {
-  const double start_side = wall.normal.dot(ws.points[1] - wall.center);
-  double arc = 0.0;
-  for (int i = 1; i <= last; ++i) {
-    const Vec3& a = ws.points[static_cast<std::size_t>(i)];
-    const Vec3& b = ws.points[static_cast<std::size_t>(i) + 1];
-    const double sa = wall.normal.dot(a - wall.center), sb = wall.normal.dot(b - wall.center);
-    const double length = chain.lengths[static_cast<std::size_t>(i)];
-    if ((start_side < 0.0 ? (sa < 0.0 && sb >= 0.0) : (sa > 0.0 && sb <= 0.0)) && sa != sb) {
-      const double f = sa / (sa - sb);
-      if (inside_extent(wall, a + f * (b - a))) return {arc + f * length, i};
-    }
-    arc += length;
-  }
-  return {-1.0, 0};
+  const std::span<const Vec3> body = std::span<const Vec3>(ws.points).subspan(1, static_cast<std::size_t>(last) + 1);
+  const MidPlaneCrossing crossing = first_mid_plane_crossing(wall, body, CrossingSense::away_from_start);
+  if (!crossing.found) return {-1.0, 0};
+  const int link = static_cast<int>(crossing.segment) + 1;
+  return {chain.arc_to(link, crossing.fraction), link};
 }
 
 }  // namespace

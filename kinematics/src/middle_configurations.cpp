@@ -195,16 +195,11 @@ class MiddlePlanner {
     for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
       const Wall* wall = std::get_if<Wall>(&scene_.obstacles[o].shape);
       if (!wall || wall->openings.empty()) continue;
-      for (std::size_t k = 0; k + 1 < body.points.size(); ++k) {
-        const double sa = wall->normal.dot(body.points[k] - wall->center);
-        const double sb = wall->normal.dot(body.points[k + 1] - wall->center);
-        if ((sa < 0.0) == (sb < 0.0)) continue;
-        const double f = sa / (sa - sb);
-        const Vec3 x = body.points[k] + f * (body.points[k + 1] - body.points[k]);
-        if (!inside_extent(*wall, x)) continue;
-        crossings.push_back({o, nearest_opening(*wall, x), k, body.arc[k] + f * (body.arc[k + 1] - body.arc[k]), x});
-        break;
-      }
+      const MidPlaneCrossing first = first_mid_plane_crossing(*wall, body.points);
+      if (!first.found) continue;
+      const std::size_t k = first.segment;
+      const double arc = body.arc[k] + first.fraction * (body.arc[k + 1] - body.arc[k]);
+      crossings.push_back({o, nearest_opening(*wall, first.point), k, arc, first.point});
     }
     std::sort(crossings.begin(), crossings.end(), [](const Crossing& a, const Crossing& b) { return a.arc < b.arc; });
     route_.add(start_tool);

@@ -7,30 +7,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <variant>
 
 namespace rrsim {
 namespace {
 
-// The first link that crosses the wall's mid-plane within its extent (so through an opening,
-// on a valid path), or -1.
-int threading_link(const Wall& wall, const KinematicsWorkspace& ws) {
-  for (std::size_t i = 0; i + 1 < ws.points.size(); ++i) {
-    const double sa = wall.normal.dot(ws.points[i] - wall.center), sb = wall.normal.dot(ws.points[i + 1] - wall.center);
-    if ((sa < 0.0) == (sb < 0.0)) continue;
-    if (inside_extent(wall, ws.points[i] + (sa / (sa - sb)) * (ws.points[i + 1] - ws.points[i]))) return static_cast<int>(i);
-  }
-  return -1;
-}
-
-/// threading_link() from side[i], point i's signed distance to the wall's mid-plane (as it computes it).
-int threading_link(const Wall& wall, const KinematicsWorkspace& ws, const std::vector<double>& side) {
-  for (std::size_t i = 0; i + 1 < ws.points.size(); ++i) {
-    const double sa = side[i], sb = side[i + 1];
-    if ((sa < 0.0) == (sb < 0.0)) continue;
-    if (inside_extent(wall, ws.points[i] + (sa / (sa - sb)) * (ws.points[i + 1] - ws.points[i]))) return static_cast<int>(i);
-  }
-  return -1;
+/// The first link that crosses the wall's mid-plane within its extent (so through an opening, on a
+/// valid path), or -1; sides, when given: each point's signed distance to the mid-plane (wall_sides()).
+int threading_link(const Wall& wall, const KinematicsWorkspace& ws, std::span<const double> sides = {}) {
+  const MidPlaneCrossing crossing = first_mid_plane_crossing(wall, ws.points, CrossingSense::either, sides);
+  return crossing.found ? static_cast<int>(crossing.segment) : -1;
 }
 
 /// Into sides[o]: each point's signed distance to wall o's mid-plane (other obstacles: none).

@@ -26,24 +26,20 @@ bool Planner::pull_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd
   for (std::size_t o = 0; o < scene_.obstacles.size(); ++o) {
     const Wall* wall = std::get_if<Wall>(&scene_.obstacles[o].shape);
     if (!wall) continue;
-    for (std::size_t k = 0; k + 1 < reference.points.size(); ++k) {
-      const double sa = wall->normal.dot(reference.points[k] - wall->center);
-      const double sb = wall->normal.dot(reference.points[k + 1] - wall->center);
-      if (sa * sb > 0.0 || sa == sb) continue;
-      const double f = sa / (sa - sb);
-      const Vec3 x = reference.points[k] + f * (reference.points[k + 1] - reference.points[k]);
-      if (!inside_extent(*wall, x)) continue;
-      WallCrossing crossing{o, reference.arc[k] + f * (reference.arc[k + 1] - reference.arc[k])};
-      const std::size_t nearest = nearest_opening(*wall, x);
-      const Opening* opening = nearest < wall->openings.size() ? &wall->openings[nearest] : nullptr;
-      if (opening && is_thick(*wall, *opening, chain.radius)) crossing.half_thickness = wall->thickness / 2;
-      if (opening && opening->type == OpeningType::gap) crossing.slide = wall->v;
-      const Eigen::Matrix3d along = wall->normal * wall->normal.transpose();
-      crossing.weighting = along + std::sqrt(options_.centering) *
-                                       (Eigen::Matrix3d::Identity() - along - crossing.slide * crossing.slide.transpose());
-      crossings_.push_back(crossing);
-      break;
-    }
+    const MidPlaneCrossing first = first_mid_plane_crossing(*wall, reference.points);
+    if (!first.found) continue;
+    const std::size_t k = first.segment;
+    const double f = first.fraction;
+    const Vec3& x = first.point;
+    WallCrossing crossing{o, reference.arc[k] + f * (reference.arc[k + 1] - reference.arc[k])};
+    const std::size_t nearest = nearest_opening(*wall, x);
+    const Opening* opening = nearest < wall->openings.size() ? &wall->openings[nearest] : nullptr;
+    if (opening && is_thick(*wall, *opening, chain.radius)) crossing.half_thickness = wall->thickness / 2;
+    if (opening && opening->type == OpeningType::gap) crossing.slide = wall->v;
+    const Eigen::Matrix3d along = wall->normal * wall->normal.transpose();
+    crossing.weighting = along + std::sqrt(options_.centering) *
+                                     (Eigen::Matrix3d::Identity() - along - crossing.slide * crossing.slide.transpose());
+    crossings_.push_back(crossing);
   }
   std::sort(crossings_.begin(), crossings_.end(), [](const auto& a, const auto& b) { return a.arc < b.arc; });
   const double tip_arc = reference.arc.back();

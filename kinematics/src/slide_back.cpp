@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <sstream>
 #include <variant>
 
@@ -39,26 +40,19 @@ FeedRow feed_row(const Scene& scene, const KinematicsWorkspace& ws, std::size_t 
   const Wall& wall = std::get<Wall>(scene.obstacles[obstacle].shape);
   FeedRow row;
   row.obstacle = obstacle;
-  double arc = 0.0;
-  for (int link = 1; link <= chain.dof(); ++link) {
-    const Vec3& a = ws.points[static_cast<std::size_t>(link)];
-    const Vec3& b = ws.points[static_cast<std::size_t>(link) + 1];
-    const double length = chain.lengths[static_cast<std::size_t>(link)];
-    const double sa = wall.normal.dot(a - wall.center), sb = wall.normal.dot(b - wall.center);
-    if ((sa < 0.0) != (sb < 0.0)) {
-      const double f = sa / (sa - sb);
-      if (inside_extent(wall, a + f * (b - a))) {
-        // f = sa / (sa - sb): df = (sa dsb - sb dsa) / (sa - sb)^2, with ds the normal rate of each end.
-        const Eigen::RowVectorXd rate_a = rate_along(chain, ws, link, a, wall.normal, jacobian);
-        const Eigen::RowVectorXd rate_b = rate_along(chain, ws, link, b, wall.normal, jacobian);
-        row.found = true;
-        row.arc = arc + f * length;
-        row.rate = length * (sa * rate_b - sb * rate_a) / ((sa - sb) * (sa - sb));
-        return row;
-      }
-    }
-    arc += length;
-  }
+  const MidPlaneCrossing crossing = first_mid_plane_crossing(wall, std::span<const Vec3>(ws.points).subspan(1));
+  if (!crossing.found) return row;
+  const int link = static_cast<int>(crossing.segment) + 1;
+  const Vec3& a = ws.points[static_cast<std::size_t>(link)];
+  const Vec3& b = ws.points[static_cast<std::size_t>(link) + 1];
+  const double length = chain.lengths[static_cast<std::size_t>(link)];
+  const double sa = crossing.height_a, sb = crossing.height_b;
+  // f = sa / (sa - sb): df = (sa dsb - sb dsa) / (sa - sb)^2, with ds the normal rate of each end.
+  const Eigen::RowVectorXd rate_a = rate_along(chain, ws, link, a, wall.normal, jacobian);
+  const Eigen::RowVectorXd rate_b = rate_along(chain, ws, link, b, wall.normal, jacobian);
+  row.found = true;
+  row.arc = chain.arc_to(link, crossing.fraction);
+  row.rate = length * (sa * rate_b - sb * rate_a) / ((sa - sb) * (sa - sb));
   return row;
 }
 

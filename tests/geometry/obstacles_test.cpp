@@ -10,8 +10,10 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rrsim {
 namespace {
@@ -138,6 +140,32 @@ TEST(InsideExtent, HalfTheSizeEachWayInThePlaneAtAnyDistance) {
   EXPECT_TRUE(inside_extent(wall, at(-0.3999, 0.2999, 0.0)));  // just inside the corner
   EXPECT_FALSE(inside_extent(wall, at(0.41, 0.0, 0.0)));
   EXPECT_FALSE(inside_extent(wall, at(0.0, -0.31, 0.0)));
+}
+
+TEST(FirstMidPlaneCrossing, FindsTheFirstSegmentThroughTheExtentAndWhereItCrosses) {
+  const Wall wall = make_wall(Vec3(1, 0, 0), Vec3::UnitX(), Vec3::UnitZ(), 0.05, Vec2(0.8, 0.6), {});
+  const auto at = [&](double u, double v, double s) { return Vec3(wall.center + u * wall.u + v * wall.v + s * wall.normal); };
+  // Out around the wall's edge (beyond u = 0.4), back through its extent, then out through it again.
+  const std::vector<Vec3> body = {at(0.0, 0.0, -0.3), at(0.6, 0.0, -0.1), at(0.4, 0.0, 0.1),
+                                  at(0.0, 0.1, -0.3), at(0.0, 0.2, 0.1)};
+  const MidPlaneCrossing any = first_mid_plane_crossing(wall, body);
+  ASSERT_TRUE(any.found);
+  EXPECT_EQ(any.segment, 2u);  // segment 1 crosses outside the extent
+  EXPECT_NEAR(any.fraction, 0.25, 1e-12);
+  EXPECT_NEAR(any.height_a, 0.1, 1e-12);
+  EXPECT_NEAR(any.height_b, -0.3, 1e-12);
+  EXPECT_LT((any.point - at(0.3, 0.025, 0.0)).norm(), 1e-12);
+  // Going from the first point's side only: segment 2 comes back towards it, segment 3 leaves it.
+  const MidPlaneCrossing away = first_mid_plane_crossing(wall, body, CrossingSense::away_from_start);
+  ASSERT_TRUE(away.found);
+  EXPECT_EQ(away.segment, 3u);
+  EXPECT_NEAR(away.fraction, 0.75, 1e-12);
+  EXPECT_LT((away.point - at(0.0, 0.175, 0.0)).norm(), 1e-12);
+  // Heights given beforehand are used instead of the points' own.
+  const std::vector<double> heights = {-1.0, -1.0, -1.0, -1.0, -1.0};
+  EXPECT_FALSE(first_mid_plane_crossing(wall, body, CrossingSense::either, heights).found);
+  EXPECT_FALSE(first_mid_plane_crossing(wall, std::span<const Vec3>(body).subspan(0, 2)).found);
+  EXPECT_FALSE(first_mid_plane_crossing(wall, {}).found);
 }
 
 TEST(IsThick, FollowsTheDeclaredModelOrTheFortyFiveDegreeRule) {

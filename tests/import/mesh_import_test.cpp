@@ -371,6 +371,8 @@ TEST_F(MeshImportTest, ColladaWithTooFewOrBrokenIndicesIsRefused) {
   std::string uncounted = text;  // assimp crashes (SIGSEGV) on a <float_array> without its count
   uncounted.replace(uncounted.find(" count=", uncounted.find("<float_array")), 7, " cWunt=");
   EXPECT_NE(refusal(write("uncounted.dae", uncounted)).find("<float_array> has an unusable count"), std::string::npos);
+  // assimp reads a .dae file as Collada whatever it starts with, and so is it checked.
+  EXPECT_NE(refusal(write("ply.dae", "ply\n" + uncounted)).find("<float_array> has an unusable count"), std::string::npos);
 }
 
 TEST_F(MeshImportTest, PlyUnknownTypeAndOffFaceOfTooManyCornersAreRefused) {

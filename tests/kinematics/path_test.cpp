@@ -1212,10 +1212,14 @@ TEST(PathFiles, JsonReadsBackAndCsvHasOneRowPerWaypoint) {
   path.events = {{1, "tool passed through wall1"}};
   path.min_clearance = 0.01;
   path.attempt = 9;
+  EXPECT_NE(path_json(scene, path).find("\"retraction\": \"track\""), std::string::npos) << "stats.retraction";
+  path.attempt = 11;
+  path.retraction = Retraction::least_motion;
   const std::filesystem::path file = std::filesystem::temp_directory_path() / "rrsim_path_test.json";
   const std::string json = path_json(scene, path);
-  EXPECT_NE(json.find("\"attempt\": 9"), std::string::npos) << "stats.attempt";
-  EXPECT_NE(path_summary(scene, path).find("found by the pull-back's retry 9"), std::string::npos);
+  EXPECT_NE(json.find("\"attempt\": 11"), std::string::npos) << "stats.attempt";
+  EXPECT_NE(json.find("\"retraction\": \"least-motion\""), std::string::npos) << "stats.retraction";
+  EXPECT_NE(path_summary(scene, path).find("found by the pull-back's retry 11, by least motion"), std::string::npos);
   {
     std::ofstream out(file);
     out << json;

@@ -5,7 +5,9 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -99,6 +101,29 @@ std::size_t nearest_opening(const Wall& wall, const Vec3& p_W);
 /// Whether a world point lies within the wall's extent in its plane (|u| <= width / 2 and
 /// |v| <= height / 2), whatever its distance from the plane.
 bool inside_extent(const Wall& wall, const Vec3& p_W);
+
+/// Where a polyline (a body's joints, base to tip) crosses a wall's mid-plane at a point inside
+/// the wall's extent: through an opening, when the body is valid.
+struct MidPlaneCrossing {
+  bool found = false;
+  std::size_t segment = 0;    ///< from points[segment] to points[segment + 1]
+  double fraction = 0.0;      ///< of that segment from points[segment] at the crossing
+  double height_a = 0.0;      ///< points[segment]'s signed distance from the mid-plane (along the normal)
+  double height_b = 0.0;      ///< points[segment + 1]'s
+  Vec3 point = Vec3::Zero();  ///< the crossing
+};
+
+/// Which crossings first_mid_plane_crossing() counts: any, or only those going from the side of
+/// the polyline's first point to the other.
+enum class CrossingSense { either, away_from_start };
+
+/// The first crossing of `wall`'s mid-plane inside its extent along `points` (a point is on the
+/// negative side when its signed distance is below 0, and a segment crosses when its ends are on
+/// different sides); found false when there is none. `heights`, when given, holds each point's
+/// signed distance from the mid-plane, computed beforehand.
+MidPlaneCrossing first_mid_plane_crossing(const Wall& wall, std::span<const Vec3> points,
+                                          CrossingSense sense = CrossingSense::either,
+                                          std::span<const double> heights = {});
 
 /// Whether a crossing of `opening` by a link of `link_radius` behaves as thick:
 /// the declared model, or for `automatic` thick when the wall is thicker than

@@ -34,6 +34,8 @@ struct Chain {
   int dof() const { return static_cast<int>(axes.size()); }
   /// Sum of all link lengths: the farthest the tool tip can be from the base origin.
   double reach() const;
+  /// Length along the body from J1 to the point at `fraction` of link L`link` (1..n) from its start.
+  double arc_to(int link, double fraction) const;
 };
 
 /// Parses a composition string such as "RPP'PP'RPR" (spaces allowed between tokens).
