@@ -323,6 +323,7 @@ struct GeneratedNumbers {
   int runs = 0;
   int success = 0;
   int blocked = 0;  ///< failures whose first wall the feed check blocks (feed_check.hpp)
+  int gave_up = 0;  ///< failures on which it gave up (neither verdict within its nodes)
   int planned_checked = 0, planned_blocked = 0;  ///< with --feed-check-all: planned scenes checked, and blocked (wrongly)
   int blended = 0;                    ///< planned scenes whose time stamps are a blended trajectory
   int corners = 0, stops = 0, slowed = 0;  ///< over the planned scenes: inner waypoints, stops there, slowed ones
@@ -358,6 +359,7 @@ std::string reason_key(const std::string& failure) {
 struct FeedLine {
   std::string text;
   bool blocked = false;
+  bool gave_up = false;  ///< neither verdict within the lattice's nodes
 };
 
 FeedLine check_feed(int seed, const rrsim::Scene& scene) {
@@ -369,7 +371,8 @@ FeedLine check_feed(int seed, const rrsim::Scene& scene) {
   char took[32];
   std::snprintf(took, sizeof took, " [%.1f s]", std::chrono::duration<double>(Clock::now() - started).count());
   const std::string head = "seed " + std::to_string(seed) + ": ";
-  return {head + rrsim::describe(scene, check, options) + took, check.verdict == rrsim::FeedCheck::Verdict::blocked};
+  return {head + rrsim::describe(scene, check, options) + took, check.verdict == rrsim::FeedCheck::Verdict::blocked,
+          check.verdict == rrsim::FeedCheck::Verdict::gave_up};
 }
 
 /// "seed (0.12 mm)" for a planned path that keeps less than 1 mm, with ", the start's own" (or
@@ -540,6 +543,7 @@ GeneratedNumbers run_generated(const Options& opt) {
         failure = result.status == rrsim::PathStatus::expired ? "time budget exhausted: " + result.failure : result.failure;
         const FeedLine feed = check_feed(seed, generated.scene);
         if (feed.blocked) ++numbers.blocked;
+        if (feed.gave_up) ++numbers.gave_up;
         feed_checks.push_back(feed.text);
       }
     } catch (const std::exception& e) {
@@ -786,8 +790,13 @@ int main(int argc, char** argv) {
     // target's verdict above counts every scene.
     const int rest = generated.runs - generated.blocked;
     std::printf("  without the %d scene(s) whose first wall the lattice blocks (probably no path; evidence, not "
-                "proof): %d of %d planned (%.1f%%)\n",
+                "proof): %d of %d planned (%.1f%%)",
                 generated.blocked, generated.success, rest, rest ? 100.0 * generated.success / rest : 0.0);
+    const int unplanned = rest - generated.success;
+    if (unplanned > 0)
+      std::printf("; of the %d not planned among them the lattice gave up on %d and feeds %d", unplanned,
+                  generated.gave_up, unplanned - generated.gave_up);
+    std::printf("\n");
   }
   std::printf("load average at end: %s\n", load_average().c_str());
   return 0;
