@@ -8,6 +8,22 @@
 
 namespace rrsim {
 
+namespace {
+
+const char* retraction_name(Retraction retraction) {
+  switch (retraction) {
+    case Retraction::track:
+      return "track";
+    case Retraction::least_motion:
+      return "least-motion";
+    case Retraction::steered_least_motion:
+      return "steered-least-motion";
+  }
+  return "track";
+}
+
+}  // namespace
+
 std::string path_json(const Scene& scene, const PathResult& path) {
   nlohmann::json waypoints = nlohmann::json::array();
   for (std::size_t k = 0; k < path.waypoints.size(); ++k) {
@@ -49,7 +65,7 @@ std::string path_json(const Scene& scene, const PathResult& path) {
     doc["stats"]["orientation_planned_wrist_rad_per_m"] = path.orientation_planned_wrist_rate;
   }
   if (path.method == "pull-back")
-    doc["stats"]["retraction"] = path.retraction == Retraction::least_motion ? "least-motion" : "track";
+    doc["stats"]["retraction"] = retraction_name(path.retraction);
   if (path.clearance_pushed > 0) doc["stats"]["clearance_before_push"] = path.clearance_before_push;
   if (!path.pull_joint_stop.empty()) {
     doc["stats"]["pull_joint"] = path.pull_joint;
@@ -111,7 +127,10 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   }
   if (path.attempt > 0 && path.method == "pull-back") {
     out << "  found by the pull-back's retry " << path.attempt
-        << (path.retraction == Retraction::least_motion ? ", by least motion with no track followed" : "")
+        << (path.retraction == Retraction::least_motion ? ", by least motion with no track followed"
+            : path.retraction == Retraction::steered_least_motion
+                ? ", by least motion steered along the feed check's way through the first wall"
+                : "")
         << " (stats.attempt): the attempts before it were stuck\n";
   } else if (path.attempt > 0) {
     out << "  found by the middle configurations after every attempt of the pull-back was stuck\n";

@@ -71,10 +71,15 @@ FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const Fe
   };
   const auto node_equal = [&](std::uint32_t a, std::uint32_t b) { return std::equal(steps_of(a), steps_of(a) + K, steps_of(b)); };
   std::unordered_set<std::uint32_t, decltype(node_hash), decltype(node_equal)> seen(1024, node_hash, node_equal);
-  // Adds the node whose steps end the arena, unless it has been seen: then they are dropped.
-  const auto add_last = [&]() {
+  std::vector<std::uint32_t> parent;  // of each node, the one it was reached from (the goal's: itself)
+  // Adds the node whose steps end the arena, reached from node `from`, unless it has been seen:
+  // then they are dropped.
+  const auto add_last = [&](std::uint32_t from) {
     const auto id = static_cast<std::uint32_t>(arena.size() / static_cast<std::size_t>(K) - 1);
-    if (seen.insert(id).second) return true;
+    if (seen.insert(id).second) {
+      parent.push_back(from);
+      return true;
+    }
     arena.resize(arena.size() - static_cast<std::size_t>(K));
     return false;
   };
@@ -124,7 +129,7 @@ FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const Fe
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(before)> open(before);
   arena.assign(static_cast<std::size_t>(K), 0);  // the goal's node
-  add_last();
+  add_last(0);
   const double goal_node_arc = node_arc(0);
   check.nodes = 1;
   if (goal_node_arc < 0.0) {  // the goal itself keeps no `clearance`: nothing to walk from
@@ -138,6 +143,13 @@ FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const Fe
     check.furthest_arc = std::max(check.furthest_arc, std::min(arc, check.needed_arc));
     if (arc >= check.needed_arc - kReach) {
       check.verdict = FeedCheck::Verdict::feeds;
+      for (std::uint32_t node = id;; node = parent[node]) {
+        Eigen::VectorXd angles(K);
+        for (int j = 0; j < K; ++j) angles[j] = goal[j] + steps_of(node)[j] * options.step;
+        check.path.push_back(std::move(angles));
+        if (node == 0) break;
+      }
+      std::reverse(check.path.begin(), check.path.end());
       return check;
     }
     for (int j = 0; j < K; ++j) {
@@ -149,7 +161,7 @@ FeedCheck lattice_feed(const Scene& scene, const Eigen::VectorXd& goal, const Fe
         arena.resize(arena.size() + static_cast<std::size_t>(K));
         std::copy_n(arena.begin() + static_cast<std::ptrdiff_t>(from), K, arena.end() - K);
         arena[arena.size() - static_cast<std::size_t>(K) + js] = static_cast<std::int16_t>(moved);
-        if (!add_last()) continue;
+        if (!add_last(id)) continue;
         if (++check.nodes > options.max_nodes) {
           check.verdict = FeedCheck::Verdict::gave_up;
           return check;

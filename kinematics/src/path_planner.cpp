@@ -171,7 +171,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   bool found = false;
   if (options.method == PathMethod::pull_back) {
     std::vector<Eigen::VectorXd> retraction;
-    const bool back = options.retraction == Retraction::least_motion ? planner.slide_back(goal_q, retraction)
+    const bool back = options.retraction != Retraction::track ? planner.slide_back(goal_q, retraction)
                                                                      : planner.pull_back(goal_q, retraction);
     if (back) {
       std::vector<Eigen::VectorXd> link;
@@ -335,6 +335,12 @@ std::vector<PathOptions> retry_options(const PathOptions& options) {
   least_motion.later_feed = 1.0;
   retries.push_back(least_motion);
   least_motion.later_feed = 0.0;
+  retries.push_back(least_motion);
+  // Then the least motion with the joints before the first wall steered along the way the feed
+  // check's lattice finds through it: where the least motion alone pinches a link between a rim
+  // and an obstacle within centimetres, that way can lead round (generated long-arm seed 156).
+  least_motion.retraction = Retraction::steered_least_motion;
+  least_motion.later_feed = 1.0;
   retries.push_back(least_motion);
   return retries;
 }

@@ -92,8 +92,9 @@ class Planner {
   /// body (the later crossings by PathOptions::later_feed of it) while every link keeps 2 mm
   /// (then, where no motion does, 1 mm) above the margin from the obstacles and the other links and every joint stays off
   /// its limits, each moving no robot point more than 2 cm and proven; until the body crosses no
-  /// wall. No track is followed: the body goes where the clearance lets it. The retraction
-  /// waypoints, goal first (slide_back.cpp).
+  /// wall. No track is followed: the body goes where the clearance lets it. Steered
+  /// (Retraction::steered_least_motion): the joints before the first wall aim along the feed
+  /// check's way through it while it lasts. The retraction waypoints, goal first (slide_back.cpp).
   bool slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorXd>& out);
 
   /// The retraction the arm follows best with joint held_joint_ held at turned[held_joint_]: a

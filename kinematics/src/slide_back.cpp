@@ -2,6 +2,7 @@
 #include "path_search.hpp"
 
 #include "rrsim/geometry/clearance.hpp"
+#include "rrsim/kinematics/feed_check.hpp"
 #include "rrsim/kinematics/forward_kinematics.hpp"
 #include "rrsim/kinematics/validity.hpp"
 
@@ -25,6 +26,11 @@ constexpr double kLift = 0.002;              // metres a row below the room is a
 constexpr double kLimitRoom = 0.01;          // radians every joint keeps from its limits
 constexpr double kMergedMove = 0.1;          // metres of robot motion a merged segment may span at most
 constexpr int kMaxSteps = 20000;
+constexpr long kGuideNodes = 500000;         // lattice nodes the steered retraction's search may take
+constexpr std::size_t kGuideWindow = 40;     // guide nodes ahead searched for the nearest one
+constexpr std::size_t kGuideAhead = 3;       // nodes ahead of the nearest one the joints aim at
+constexpr int kGuideStall = 60;              // steps without coming further before the guide is left
+constexpr double kGuideMove = 0.01;          // metres of robot motion the steer asks of a step at most
 
 /// Where the body (FK in ws) first crosses a wall's mid-plane inside its extent, from J1 on: the
 /// arc from J1 there and the rate of that arc along the joints; found false when it does not.
@@ -73,6 +79,18 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
   double fed = 0.0;  // metres the first crossing has moved back along the body, summed over the steps
   std::string problem;
   stuck_retraction_ = 0.0;
+  // Steered: the way the lattice feeds the first wall, keeping the least room, which the joints
+  // before it aim along (empty where it finds none within its nodes).
+  std::vector<Eigen::VectorXd> guide;
+  if (options_.retraction == Retraction::steered_least_motion) {
+    FeedCheckOptions lattice;
+    lattice.clearance = kLeastRoom;
+    lattice.max_nodes = kGuideNodes;
+    lattice.refine_nodes = 0;
+    guide = check_first_wall_feed(scene_, goal, lattice).path;
+  }
+  std::size_t along = 0;  // the guide's node the joints before the wall are nearest
+  int stalled = 0;        // steps since they came to a further one
   for (int step = 0; step < kMaxSteps; ++step) {
     report("sliding back, " + std::to_string(step) + " steps");
     if (out_of_time()) return false;
@@ -108,12 +126,42 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
     }
     const Eigen::Index first_feed = r;
     for (const FeedRow& feed : feeds) rows.row(r++) = feed.rate;
+    // Along the guide: the joints before the wall aim a few nodes ahead of the nearest one.
+    Eigen::VectorXd steer = Eigen::VectorXd::Zero(n);
+    if (!guide.empty()) {
+      const auto K = guide.front().size();
+      std::size_t nearest = along;
+      for (std::size_t g = along; g < std::min(guide.size(), along + kGuideWindow); ++g) {
+        if ((guide[g] - q.head(K)).squaredNorm() < (guide[nearest] - q.head(K)).squaredNorm()) nearest = g;
+      }
+      stalled = nearest > along ? 0 : stalled + 1;
+      along = nearest;
+      if (along + 1 >= guide.size() || stalled > kGuideStall) {
+        guide.clear();  // it has fed the wall as far as the lattice went, or cannot follow it: on alone
+      } else {
+        steer.head(K) = guide[std::min(guide.size() - 1, along + kGuideAhead)] - q.head(K);
+        const double reach = motion_bound(levers_, Eigen::VectorXd::Zero(n), steer);
+        if (reach > kGuideMove) steer *= kGuideMove / reach;
+      }
+    }
+    // The least motion meeting the rows, off the steer where there is one (rows * (steer + y) >=
+    // lower, the first crossing feeding at least as the steer does, less than `feed` where the way
+    // goes round); where none meets them off the steer, the least motion alone.
     Eigen::VectorXd dq;
     bool met = false;
-    for (double feed = kFeed; feed >= kLeastFeed && !met; feed *= 0.5) {
-      lower[first_feed] = feed;
-      for (Eigen::Index k = first_feed + 1; k < m; ++k) lower[k] = options_.later_feed * feed;
-      met = least_motion_meeting(rows, lower, dq);
+    for (const bool steered : {true, false}) {
+      if (steered && steer.isZero()) continue;
+      for (double feed = kFeed; feed >= kLeastFeed && !met; feed *= 0.5) {
+        lower[first_feed] = steered ? std::min(feed, rows.row(first_feed).dot(steer)) : feed;
+        for (Eigen::Index k = first_feed + 1; k < m; ++k) lower[k] = options_.later_feed * std::max(0.0, lower[first_feed]);
+        if (!steered) {
+          met = least_motion_meeting(rows, lower, dq);
+        } else if (Eigen::VectorXd off; least_motion_meeting(rows, lower - rows * steer, off)) {
+          dq = steer + off;
+          met = true;
+        }
+      }
+      if (met) break;
     }
     if (!met && room > kLeastRoom) {
       room = kLeastRoom;  // the same step again, keeping less from here on

@@ -207,8 +207,7 @@ TEST(PathPlanner, PullBackThroughAWallNearTheBase) {
 // that attempt came back through every wall before and found no connection to the start.)
 /// Plans generated seed `seed` by the pull-back alone (no middle configurations) and checks the
 /// path, and that attempt first..last of its goal found it.
-PathResult expect_pulled_back_by(std::uint64_t seed, int first, int last) {
-  const Scene scene = generate_feasible_scene(seed).scene;
+PathResult expect_pulled_back_by(const Scene& scene, int first, int last) {
   PathOptions options;
   options.fallback_to_waypoints = false;
   const PathResult path = expect_valid_path(scene, options);
@@ -216,6 +215,10 @@ PathResult expect_pulled_back_by(std::uint64_t seed, int first, int last) {
   EXPECT_GE(path.attempt, first);
   EXPECT_LE(path.attempt, last);
   return path;
+}
+
+PathResult expect_pulled_back_by(std::uint64_t seed, int first, int last) {
+  return expect_pulled_back_by(generate_feasible_scene(seed).scene, first, last);
 }
 
 TEST(PathPlanner, PullBackLetsTheBodyLagFurtherWhereNothingElsePasses) {
@@ -309,12 +312,12 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   EXPECT_NEAR(stuck_after(first.failure), first.stuck_retraction_length, 1e-3 * first.stuck_retraction_length);
   EXPECT_NEAR(stuck_after(furthest.failure), furthest.stuck_retraction_length, 1e-3 * furthest.stuck_retraction_length);
   const std::string which = furthest.attempt == 0 ? "the first" : "retry " + std::to_string(furthest.attempt);
-  EXPECT_NE(furthest.failure.find("(the furthest of the pull-back's 13 attempts on this goal: " + which + ")"),
+  EXPECT_NE(furthest.failure.find("(the furthest of the pull-back's 14 attempts on this goal: " + which + ")"),
             std::string::npos)
       << furthest.failure;
   EXPECT_EQ(first.failure.find("the furthest"), std::string::npos) << first.failure;
   EXPECT_EQ(furthest.failure.rfind(furthest.stuck_reason, 0), 0u) << furthest.stuck_reason;
-  EXPECT_NE(furthest.stuck_reason.find("the furthest of the pull-back's 13 attempts"), std::string::npos);
+  EXPECT_NE(furthest.stuck_reason.find("the furthest of the pull-back's 14 attempts"), std::string::npos);
   ASSERT_FALSE(furthest.stuck_retraction.empty());
   EXPECT_EQ(furthest.stuck_retraction.front(), goals.solutions.front().q);
 
@@ -376,6 +379,32 @@ TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
   for (std::size_t k = 0; k + 1 < stuck.stuck_retraction.size(); ++k) {
     const MotionCheck check = check_motion(six, ws, stuck.stuck_retraction[k + 1], stuck.stuck_retraction[k]);
     ASSERT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
+  }
+}
+
+// The steered least motion (the last retry): on generated long-arm seed 156 (25 to 40 joints) the
+// least motion alone is stuck from both goals after 3 cm, no motion feeding the body back through
+// wall1 by the base; with the joints before wall1 steered along the feed check's way through it,
+// the body comes out of every wall.
+TEST(PathPlanner, SteeredLeastMotionLeadsOutWhereTheLeastMotionAloneIsStuck) {
+  GeneratorOptions long_arms;
+  long_arms.min_joints = 25;
+  long_arms.max_joints = 40;
+  const Scene scene = generate_feasible_scene(156, long_arms).scene;
+  EXPECT_EQ(expect_pulled_back_by(scene, 13, 13).retraction, Retraction::steered_least_motion);
+  const IkResult goals = goal_solutions(scene);
+  ASSERT_FALSE(goals.solutions.empty()) << goals.failure;
+  for (const IkSolution& goal : goals.solutions) {
+    for (const double later_feed : {1.0, 0.0}) {
+      PathOptions alone;
+      alone.retraction = Retraction::least_motion;
+      alone.later_feed = later_feed;
+      alone.retry = false;
+      alone.fallback_to_waypoints = false;
+      const PathResult stuck = plan_path(scene, goal.q, alone);
+      EXPECT_EQ(stuck.status, PathStatus::stuck);
+      EXPECT_NE(stuck.failure.find("no joint motion feeds the body back through wall1"), std::string::npos) << stuck.failure;
+    }
   }
 }
 
@@ -1220,6 +1249,10 @@ TEST(PathFiles, JsonReadsBackAndCsvHasOneRowPerWaypoint) {
   EXPECT_NE(json.find("\"attempt\": 11"), std::string::npos) << "stats.attempt";
   EXPECT_NE(json.find("\"retraction\": \"least-motion\""), std::string::npos) << "stats.retraction";
   EXPECT_NE(path_summary(scene, path).find("found by the pull-back's retry 11, by least motion"), std::string::npos);
+  PathResult steered = path;
+  steered.retraction = Retraction::steered_least_motion;
+  EXPECT_NE(path_json(scene, steered).find("\"retraction\": \"steered-least-motion\""), std::string::npos);
+  EXPECT_NE(path_summary(scene, steered).find("by least motion steered along the feed check's way"), std::string::npos);
   {
     std::ofstream out(file);
     out << json;

@@ -66,6 +66,9 @@ struct FeedCheck {
   Verdict finer = Verdict::no_wall;
   int goals = 1;               ///< goals the verdict covers (the check over several goals below)
   int goal = 0;                ///< the goal the other fields are from (0-based)
+  /// Feeds: the lattice nodes from the goal's to the one where it feeds, each node's angles of
+  /// J1..JK (radians); neighbours differ by one step in one angle.
+  std::vector<Eigen::VectorXd> path;
 };
 
 /// The lattice search above from goal configuration `goal` (radians) of `scene`.

@@ -31,7 +31,7 @@
 ///   takes over from there as by default. With pull_joint = -1 the joint is chosen: each joint
 ///   before the first wall pulls in turn, and the one whose pull retracts the arm furthest is
 ///   taken (its pull, not a second one, goes on the path).
-/// - Pull-back by least motion (PathOptions::retraction least_motion; the last two retries): no
+/// - Pull-back by least motion (PathOptions::retraction least_motion; the last three retries): no
 ///   track is followed. Each step is the least joint motion under which the body's first crossing
 ///   of a wall moves back along the body by up to 4 mm (the later crossings by later_feed of that:
 ///   1, then 0), every link keeps 2 mm above the margin from the obstacles and from the other
@@ -39,7 +39,11 @@
 ///   that meets them, least_motion.hpp); it moves no robot point more than 2 cm and is proven, or
 ///   halved. It ends when the body crosses no wall, and connects to the start as above. Where the
 ///   few joints before a wall by the base cannot feed the body along its track, the body beyond can
-///   often make way by moves that no track allows (slide_back.cpp).
+///   often make way by moves that no track allows (slide_back.cpp). Steered (steered_least_motion,
+///   the last retry): the joints before the first wall aim along the way the feed check's lattice
+///   finds to feed the body back through that wall (feed_check.hpp), as far as it goes, each step
+///   the least motion off that aim meeting the same rows; where the least motion alone pinches a
+///   link against a rim early on, the lattice's way can lead round it.
 /// - Waypoints (the paper's method 1): middle configurations, IK at intermediate goals along the
 ///   goal's threading with linear joint-space motion between them (middle_configurations.hpp).
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
@@ -92,14 +96,15 @@ const char* to_string(PathMethod method);
 const char* method_phrase(PathMethod method);
 
 /// How the pull-back drives the arm back: the body following its own track (the default), or the
-/// least joint motion that feeds the body back through the walls it crosses, with no track.
-enum class Retraction { track, least_motion };
+/// least joint motion that feeds the body back through the walls it crosses, with no track, alone
+/// or with the joints before the first wall steered along the feed check's way through it.
+enum class Retraction { track, least_motion, steered_least_motion };
 
 /// Options of plan_path().
 struct PathOptions {
   PathMethod method = PathMethod::pull_back;
   Retraction retraction = Retraction::track;
-  /// With Retraction::least_motion: the share of the first crossing's feed that each later
+  /// By least motion (either kind): the share of the first crossing's feed that each later
   /// crossing of a wall must move back by at each step (1: all alike; 0: they may only not advance).
   double later_feed = 1.0;
   double step = 0.015;          ///< metres of retraction per pull-back step (halved where a step fails)
@@ -131,7 +136,7 @@ struct PathOptions {
   int pull_joint = 0;           ///< 1..n: this joint (before the first wall) pulls the arm back first; -1: the one that pulls furthest; 0: none, the slide alone
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track, the body let lag further in them
-  bool retry_by_least_motion = true;  ///< with `retry`: the last two retries drive the pull-back by least motion (Retraction::least_motion)
+  bool retry_by_least_motion = true;  ///< with `retry`: the last three retries drive the pull-back by least motion (Retraction::least_motion, then steered_least_motion)
   /// After planning, straight proven segments replace runs of waypoints where they keep at least
   /// the path's own least clearance (path_shortcut.hpp): fewer stops, a shorter path and duration,
   /// for the proofs it costs (paper14: 13 -> 49 ms); before the held orientation.
@@ -205,7 +210,7 @@ struct PathResult {
   int clearance_pushed = 0;
   double clearance_before_push = 0.0;
   /// which attempt on its goal found the path: 0 the first; 1..R the pull-back's retries in their
-  /// order (PathOptions::retry; R = 12, the last two by least motion); R + 1 the middle configurations after them
+  /// order (PathOptions::retry; R = 13, the last three by least motion, the very last steered); R + 1 the middle configurations after them
   /// (PathOptions::fallback_to_waypoints). When none did: the pull-back's attempt that `failure`
   /// describes, the one that came back furthest (0..R).
   int attempt = 0;
