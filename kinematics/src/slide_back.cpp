@@ -87,7 +87,14 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
     lattice.clearance = kLeastRoom;
     lattice.max_nodes = kGuideNodes;
     lattice.refine_nodes = 0;
-    guide = check_first_wall_feed(scene_, goal, lattice).path;
+    const FeedCheck way = check_first_wall_feed(scene_, goal, lattice);
+    if (way.path.empty()) {  // steered by nothing it would be the least motion alone again
+      std::ostringstream why;
+      why << "pull-back by least motion not steered: " << describe(scene_, way, lattice);
+      stuck_ = why.str();
+      return false;
+    }
+    guide = way.path;
   }
   std::size_t along = 0;  // the guide's node the joints before the wall are nearest
   int stalled = 0;        // steps since they came to a further one
