@@ -115,8 +115,11 @@ std::uintmax_t largest_of(const std::string& type) {
 // walked entry by entry as assimp 5.2 reads it (in ASCII one line per entry, the values it lacks
 // left out): assimp reserves each list's length as it reads it, unchecked, so a face whose length
 // says billions (a 211-byte ASCII file: "39999999931" for a uchar) exhausts the memory. A length
-// beyond its type or beyond what the rest of the file can hold is refused; where the file ends
-// early the walk stops (assimp reports that).
+// beyond its type or beyond what the rest of the file can hold is refused. Where an ASCII body
+// has fewer lines than entries, assimp reads its last line again for every entry left, of this
+// element and the later ones (a vertex line "39999999931 2 1" becomes a face of that length); so
+// that line is checked once for each. Where a binary body ends early the walk stops (assimp
+// reports that).
 std::optional<std::string> check_ply_lists(const std::filesystem::path& file, std::size_t body,
                                            const std::vector<PlyElement>& elements, int format) {
   const bool any_list = std::any_of(elements.begin(), elements.end(), [](const PlyElement& e) {
@@ -126,8 +129,10 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
   std::ifstream in(file, std::ios::binary);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::size_t at = body;
-  std::size_t line_end = body;  // ASCII: where the entry's line ends
-  bool started = false;         // ASCII: a line has been taken
+  std::size_t line_start = body;  // ASCII: where the entry's line starts
+  std::size_t line_end = body;    // and ends
+  bool started = false;           // ASCII: a line has been taken
+  bool repeating = false;         // ASCII: the body has no more lines, and assimp reads its last one again
   // The next whitespace-separated token on the entry's line; empty at its end.
   const auto token = [&]() {
     while (at < line_end && std::isspace(static_cast<unsigned char>(data[at]))) ++at;
@@ -149,10 +154,16 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
   for (const PlyElement& e : elements) {
     for (std::uintmax_t entry = 0; entry < e.count; ++entry) {
       if (format == 0) {
-        at = started ? line_end + 1 : body;
+        const std::size_t next = started ? line_end + 1 : body;
+        if (next >= data.size()) {
+          if (!started) return std::nullopt;
+          repeating = true;
+        } else {
+          line_start = next;
+          line_end = std::min(data.find('\n', next), data.size());
+        }
+        at = line_start;
         started = true;
-        if (at >= data.size()) return std::nullopt;
-        line_end = std::min(data.find('\n', at), data.size());
       }
       for (const PlyProperty& p : e.layout) {
         if (!p.list) {
@@ -190,6 +201,7 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
           while (read < length && !token().empty()) ++read;
         }
       }
+      if (repeating) break;  // every later entry reads that same line: checked once
     }
   }
   return std::nullopt;

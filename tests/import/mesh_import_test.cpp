@@ -394,6 +394,12 @@ TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
                             "end_header\n0\n";
   EXPECT_NE(refusal(write("named.ply", named)).find("PLY element name '99999999999999999999999999999999vertex' starts with a digit"),
             std::string::npos);
+  // Short of lines, assimp reads the last one again for the entries left: here as both faces.
+  const std::string reread = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n1 0 1\n39999999931 2 1 0\n";
+  EXPECT_NE(refusal(write("reread.ply", reread)).find("PLY face 0: list length 39999999931 does not fit its type uchar"),
+            std::string::npos) << refusal(write("reread.ply", reread));
   const std::string off = "OFF\n8 90000000 0\n0 0 0\n";
   EXPECT_NE(refusal(write("liar.off", off)).find("90000000"), std::string::npos);
   // assimp takes the counts from the words after the keyword, whatever they hold after their digits.
