@@ -158,8 +158,11 @@ bool Planner::slide_back(const Eigen::VectorXd& goal, std::vector<Eigen::VectorX
     bool met = false;
     for (const bool steered : {true, false}) {
       if (steered && steer.isZero()) continue;
+      const double steered_feed = steered ? rows.row(first_feed).dot(steer) : kFeed;
       for (double feed = kFeed; feed >= kLeastFeed && !met; feed *= 0.5) {
-        lower[first_feed] = steered ? std::min(feed, rows.row(first_feed).dot(steer)) : feed;
+        // Steered, a feed above the steer's asks the same as the one before: solved once.
+        if (steered && feed < kFeed && feed >= steered_feed) continue;
+        lower[first_feed] = steered ? std::min(feed, steered_feed) : feed;
         for (Eigen::Index k = first_feed + 1; k < m; ++k) lower[k] = options_.later_feed * std::max(0.0, lower[first_feed]);
         if (!steered) {
           met = least_motion_meeting(rows, lower, dq);
