@@ -663,9 +663,9 @@ int main(int argc, char** argv) {
       print_rrsim_row(name, "stopping", numbers.stopping);
       options.blend = true;
       // The same shortened (PathOptions::shorten): fewer stops for the proofs it costs.
-      options.shorten = true;
+      options.shorten = rrsim::Shortening::always;
       print_rrsim_row(name, "shortened", run_rrsim(scene, options, opt.repeats));
-      options.shorten = false;
+      options.shorten = rrsim::PathOptions{}.shorten;
       // The paper's pulling joint, chosen automatically (--pull-joint auto), for comparison.
       options.pull_joint = -1;
       const RrsimRow pulled = run_rrsim(scene, options, opt.repeats);

@@ -40,7 +40,8 @@ struct PlanOptions {
   std::string pull_joint;        ///< J (1..n) or auto: the joint that pulls the arm back first; empty: none (the slide alone)
   double pull_step_deg = PathOptions{}.pull_joint_step * 180.0 / M_PI;
   bool feed_check = false;       ///< where no path is found: the feed check of the first wall (feed_check.hpp)
-  bool shorten = false;          ///< PathOptions::shorten
+  bool shorten = false;          ///< PathOptions::shorten = Shortening::always
+  bool no_shorten = false;       ///< PathOptions::shorten = Shortening::never
   bool stop_at_waypoints = false;  ///< !PathOptions::blend
   double sample_period = BlendOptions{}.sample_period;  ///< seconds, BlendOptions::sample_period
 };
@@ -152,7 +153,8 @@ int run_plan(const PlanOptions& options) {
   plan.deadline = deadline_after(options.timeout);
   if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
   plan.hold_wrist_turn_per_metre = options.hold_wrist_rate;
-  plan.shorten = options.shorten;
+  if (options.shorten) plan.shorten = Shortening::always;
+  if (options.no_shorten) plan.shorten = Shortening::never;
   plan.blend = !options.stop_at_waypoints;
   plan.blending.sample_period = options.sample_period;
   if (!options.pull_joint.empty()) {
@@ -242,10 +244,16 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                  "planner tries until one feeds; it may take tens of seconds to minutes): blocked from every one, "
                  "the arm very probably cannot come back out, though a lattice can miss a narrow way, more so "
                  "with many joints before the wall");
-  plan->add_flag("--shorten", options->shorten,
-                 "after planning, replace runs of waypoints by straight segments proven to keep the path's own "
-                 "least clearance: fewer stops, a shorter path and duration (paper14: 78 -> 16 waypoints, 33 -> 14 "
-                 "s), for some tens of milliseconds of proofs");
+  CLI::Option* shorten =
+      plan->add_flag("--shorten", options->shorten,
+                     "after planning, replace runs of waypoints by straight segments proven to keep the path's own "
+                     "least clearance: fewer stops, a shorter path and duration (paper14: 78 -> 16 waypoints, 33 -> "
+                     "14 s), for some tens of milliseconds of proofs; without it, only the paths the pull-back "
+                     "drove by least motion are shortened (their hundreds of small steps, for less time than they "
+                     "took to plan)");
+  plan->add_flag("--no-shorten", options->no_shorten,
+                 "shorten no path, not even those the pull-back drove by least motion")
+      ->excludes(shorten);
   plan->add_flag("--stop-at-waypoints", options->stop_at_waypoints,
                  "write the planned waypoints themselves, timed to stop at each (a trapezoidal profile per "
                  "segment), instead of the default trajectory that passes the corners at speed (constant-"

@@ -118,8 +118,10 @@ std::uintmax_t largest_of(const std::string& type) {
 // beyond its type or beyond what the rest of the file can hold is refused. Where an ASCII body
 // has fewer lines than entries, assimp reads its last line again for every entry left, of this
 // element and the later ones (a vertex line "39999999931 2 1" becomes a face of that length); so
-// that line is checked once for each. Where a binary body ends early the walk stops (assimp
-// reports that).
+// that line is checked once for each. Where a binary body ends before its last entry, assimp reads
+// on past the end (bytes 0x0a there: a 220-byte file whose second face is missing gave it a uint
+// list length of 168430090, and it took 1.4 GB before it refused the file), so such a body is
+// refused as truncated.
 std::optional<std::string> check_ply_lists(const std::filesystem::path& file, std::size_t body,
                                            const std::vector<PlyElement>& elements, int format) {
   const bool any_list = std::any_of(elements.begin(), elements.end(), [](const PlyElement& e) {
@@ -153,6 +155,10 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
   };
   for (const PlyElement& e : elements) {
     for (std::uintmax_t entry = 0; entry < e.count; ++entry) {
+      const auto truncated = [&]() {
+        return "PLY " + e.name + " " + std::to_string(entry) + ": the binary body ends inside it (of " +
+               std::to_string(e.count) + " declared; truncated)";
+      };
       if (format == 0) {
         const std::size_t next = started ? line_end + 1 : body;
         if (next >= data.size()) {
@@ -168,7 +174,7 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
       for (const PlyProperty& p : e.layout) {
         if (!p.list) {
           if (format != 0) {
-            if ((at += p.bytes) > data.size()) return std::nullopt;
+            if ((at += p.bytes) > data.size()) return truncated();
           } else if (token().empty()) {
             break;
           }
@@ -184,7 +190,7 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
                    " is not a whole number";
           length = std::stoull(std::string(word));
         } else if (!binary_length(p.bytes, length)) {
-          return std::nullopt;
+          return truncated();
         }
         if (length > largest_of(p.type))
           return "PLY " + e.name + " " + std::to_string(entry) + ": list length " + std::to_string(length) +
@@ -195,7 +201,7 @@ std::optional<std::string> check_ply_lists(const std::filesystem::path& file, st
           return "PLY " + e.name + " " + std::to_string(entry) + ": list of " + std::to_string(length) +
                  " entries, more than the " + std::to_string(left) + " bytes left in the file hold";
         if (format != 0) {
-          if ((at += length * p.entry_bytes) > data.size()) return std::nullopt;
+          if ((at += length * p.entry_bytes) > data.size()) return truncated();
         } else {
           std::uintmax_t read = 0;
           while (read < length && !token().empty()) ++read;

@@ -80,6 +80,29 @@ void raise_clearance(const Scene& scene, const PathOptions& options, detail::Pla
   result.clearance_before_push = before.min_clearance;
 }
 
+/// Whether PathOptions::shorten asks to shorten the paths planned with `options`.
+bool shortens(const PathOptions& options) {
+  return options.shorten == Shortening::always ||
+         (options.shorten == Shortening::least_motion && options.method == PathMethod::pull_back &&
+          options.retraction != Retraction::track);
+}
+
+/// The path's waypoints shortened (Planner::shortened(): it keeps the least clearance of the path
+/// it is given, so after raise_clearance() the pushed one), measured again; left as they were
+/// should that final check refuse them (it does not: every segment kept was proven).
+void shorten(const Scene& scene, const PathOptions& options, detail::Planner& planner, PathResult& result) {
+  const std::size_t planned = result.waypoints.size();
+  std::vector<Eigen::VectorXd> shorter = planner.shortened(result.waypoints);
+  if (shorter.size() == planned) return;
+  PathResult before = result;
+  result.waypoints = std::move(shorter);
+  if (!measure(scene, result, options.motion, planner.proofs()).empty()) {
+    result = std::move(before);
+    return;
+  }
+  result.shortened_from = static_cast<int>(planned);
+}
+
 /// The wrist turned to PathOptions::hold_orientation along the path's waypoints where the motion
 /// stays proven (tool_orientation_hold.hpp), and what that achieved.
 void hold_orientation(const Scene& scene, const PathOptions& options, PathResult& result) {
@@ -233,11 +256,6 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
   } else if (found) {
     forward.front() = start;
     forward.back() = goal_q;
-    if (options.shorten) {
-      const std::size_t planned = forward.size();
-      forward = planner.shortened(forward);
-      if (forward.size() < planned) result.shortened_from = static_cast<int>(planned);
-    }
     // Every path handed out has passed the exact validity test end to end, whatever built it.
     result.waypoints = forward;
     std::string problem = measure(scene, result, options.motion, planner.proofs());
@@ -250,6 +268,7 @@ PathResult plan_once(const Scene& scene, const Eigen::VectorXd& goal_q, const Pa
     if (problem.empty() && result.min_clearance < scene.solver.margin + options.free_clearance) {
       raise_clearance(scene, options, planner, result);
     }
+    if (problem.empty() && shortens(options)) shorten(scene, options, planner, result);
     if (problem.empty() && options.hold_orientation) {
       hold_orientation(scene, options, result);
       problem = measure(scene, result, options.motion, planner.proofs());

@@ -400,6 +400,22 @@ TEST_F(MeshImportTest, PlyAndOffHeadersOverTheFileAreRefused) {
                              "0 0 0\n1 0 1\n39999999931 2 1 0\n";
   EXPECT_NE(refusal(write("reread.ply", reread)).find("PLY face 0: list length 39999999931 does not fit its type uchar"),
             std::string::npos) << refusal(write("reread.ply", reread));
+  // A binary body that ends early: assimp reads on past its end (bytes 0x0a: the missing face's
+  // uint length became 168430090, 1.4 GB reserved). Long enough for the header's least bytes.
+  std::string cut = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 2\nproperty list uint int vertex_indices\nend_header\n";
+  const auto append = [&cut](auto value) {  // little-endian, as the machines this runs on
+    cut.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  for (const float coordinate : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) append(coordinate);
+  const auto append_face = [&](std::uint32_t a, std::uint32_t b) {
+    for (const std::uint32_t word : {3u, 0u, a, b}) append(word);
+  };
+  append_face(1, 2);  // face 1 missing
+  EXPECT_NE(refusal(write("cut.ply", cut)).find("PLY face 1: the binary body ends inside it (of 2 declared; truncated)"),
+            std::string::npos);
+  append_face(2, 1);  // with it the file is read
+  EXPECT_FALSE(import_mesh(write("whole.ply", cut)).objects.empty());
   const std::string off = "OFF\n8 90000000 0\n0 0 0\n";
   EXPECT_NE(refusal(write("liar.off", off)).find("90000000"), std::string::npos);
   // assimp takes the counts from the words after the keyword, whatever they hold after their digits.

@@ -349,17 +349,36 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
 // beyond; 10 to 16 joints): every attempt that follows the body's track gets stuck, lagging in the
 // wall by the base, and so do the middle configurations. The least-motion retraction (the last two
 // retries, PathResult::attempt 11 and 12) feeds the body back out of every wall while it keeps its
-// clearance, and the path is proven as every other. On six's first goal the least motion alone is
-// stuck (L5 against the pillar, L4 against the thin hole's rim); it says how far it fed, and keeps
-// the retraction it proved.
+// clearance, and the path is proven as every other. By default such a path is shortened: on 1023,
+// stopping at each waypoint, planned unshortened (Shortening::never) the same attempt has more than
+// twice the waypoints, a longer joint-space path and a longer duration, and no more clearance. On six's first goal the
+// least motion alone is stuck (L5 against the pillar, L4 against the thin hole's rim); it says how
+// far it fed, and keeps the retraction it proved.
 TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
   for (const std::uint64_t seed : {1023u, 1355u, 1807u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
-    EXPECT_EQ(expect_pulled_back_by(seed, 11, 12).retraction, Retraction::least_motion);
+    const PathResult path = expect_pulled_back_by(seed, 11, 12);
+    EXPECT_EQ(path.retraction, Retraction::least_motion);
+    EXPECT_GT(path.shortened_from, 0);
     PathOptions track_only;
     track_only.fallback_to_waypoints = false;
     track_only.retry_by_least_motion = false;
     EXPECT_EQ(plan_path(generate_feasible_scene(seed).scene, track_only).status, PathStatus::stuck);
+    if (seed != 1023u) continue;
+    // Stopping at each waypoint, so that the clearance compared is the paths' own, not the blends'.
+    PathOptions stopping;
+    stopping.fallback_to_waypoints = false;
+    stopping.blend = false;
+    const PathResult shortened = expect_valid_path(generate_feasible_scene(seed).scene, stopping);
+    stopping.shorten = Shortening::never;
+    const PathResult planned = expect_valid_path(generate_feasible_scene(seed).scene, stopping);
+    EXPECT_EQ(planned.attempt, path.attempt);
+    EXPECT_EQ(shortened.attempt, path.attempt);
+    EXPECT_EQ(planned.shortened_from, 0);
+    EXPECT_GT(planned.waypoints.size(), 2 * shortened.waypoints.size());
+    EXPECT_GT(planned.joint_length, shortened.joint_length);
+    EXPECT_GT(planned.t.back(), shortened.t.back());
+    EXPECT_LE(planned.min_clearance, shortened.min_clearance);
   }
   const Scene six = load_sample("six");
   const IkResult goals = goal_solutions(six);
@@ -674,7 +693,7 @@ TEST(PathPlanner, ShortenedPathKeepsItsClearanceWithFewerWaypoints) {
     ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
     EXPECT_EQ(planned.shortened_from, 0);
     PathOptions options = stopping_options();
-    options.shorten = true;
+    options.shorten = Shortening::always;
     const PathResult shortened = expect_valid_path(scene, options);
     ASSERT_GE(shortened.waypoints.size(), 2u);
     EXPECT_EQ(shortened.shortened_from, static_cast<int>(planned.waypoints.size()));

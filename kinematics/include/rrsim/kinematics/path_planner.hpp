@@ -49,8 +49,8 @@
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
 ///   PathResult::method then says "waypoints". Its segments are checked by 1 mm samples; one that
 ///   certify_motion() then refuses is replaced by a connection (below) between its ends.
-/// - Shortened (PathOptions::shorten): runs of waypoints replaced by straight segments proven to keep
-///   the path's own least clearance (path_shortcut.hpp).
+/// - Shortened (PathOptions::shorten; by default the paths by least motion alone): runs of waypoints
+///   replaced by straight segments proven to keep the path's own least clearance (path_shortcut.hpp).
 /// - Held orientation (PathOptions::hold_orientation): after either method, the wrist turns the
 ///   tool to the chosen rotation at every waypoint where the motion stays proven
 ///   (tool_orientation_hold.hpp).
@@ -100,6 +100,16 @@ const char* method_phrase(PathMethod method);
 /// or with the joints before the first wall steered along the feed check's way through it.
 enum class Retraction { track, least_motion, steered_least_motion };
 
+/// Which found paths plan_path() shortens (PathOptions::shorten, path_shortcut.hpp).
+enum class Shortening {
+  never,
+  /// Those the pull-back drove by least motion (Retraction::least_motion or steered_least_motion):
+  /// hundreds of small steps that wander, shortened for less time than they took to plan
+  /// (generated seed 1023: 305 -> 96 waypoints, 25.6 -> 15.7 s of time stamps).
+  least_motion,
+  always,
+};
+
 /// Options of plan_path().
 struct PathOptions {
   PathMethod method = PathMethod::pull_back;
@@ -137,10 +147,11 @@ struct PathOptions {
   double pull_joint_step = 0.0175;  ///< radians the pulling joint turns per step (halved where a step fails)
   bool retry = true;            ///< pull-back stuck: again with a third of the step, the whole body following its track, smaller contact gaps, the openings weighted far above the track, the body let lag further in them
   bool retry_by_least_motion = true;  ///< with `retry`: the last three retries drive the pull-back by least motion (Retraction::least_motion, then steered_least_motion)
-  /// After planning, straight proven segments replace runs of waypoints where they keep at least
-  /// the path's own least clearance (path_shortcut.hpp): fewer stops, a shorter path and duration,
-  /// for the proofs it costs (paper14: 13 -> 49 ms); before the held orientation.
-  bool shorten = false;
+  /// Which paths, after planning, have straight proven segments replace runs of their waypoints
+  /// where those keep at least the path's own least clearance (path_shortcut.hpp): fewer stops, a
+  /// shorter path and duration, for the proofs it costs (paper14 always: 13 -> 49 ms); before the
+  /// held orientation.
+  Shortening shorten = Shortening::least_motion;
   bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
@@ -204,7 +215,7 @@ struct PathResult {
   double pull_joint_retraction = 0.0;     ///< metres of retraction it drove before the slide took over
   int pull_joint_steps = 0;               ///< its steps: the waypoints just before the goal
   std::string pull_joint_stop;            ///< why it stopped pulling
-  int shortened_from = 0;                 ///< waypoints before PathOptions::shorten dropped some (0: none dropped)
+  int shortened_from = 0;                 ///< waypoints before the shortening (PathOptions::shorten) dropped some (0: none dropped)
   /// Waypoints pushed off the obstacles, or inserted pushed, where the planned path kept less
   /// than PathOptions::free_clearance (0: none), and the planned path's least clearance before.
   int clearance_pushed = 0;
