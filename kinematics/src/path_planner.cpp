@@ -121,13 +121,9 @@ void hold_orientation(const Scene& scene, const PathOptions& options, PathResult
   }
 }
 
-/// Of what the planned path keeps above the margin (up to PathOptions::free_clearance), the share
-/// each blend must keep: a blend that cuts its corner closer is passed slower, or stopped at.
-constexpr double kBlendFloor = 0.5;
-
 /// The path's time stamps passing its corners at speed (path_blending.hpp): its waypoints, proven
 /// by measure(), become the blended trajectory's samples. The blends are proven afresh, keeping
-/// kBlendFloor of the planned path's clearance; the other chords lie on the path's segments, so
+/// PathOptions::blend_clearance_share of the planned path's clearance; the other chords lie on the path's segments, so
 /// the path's proof holds for them, and its least clearance and configurations measured count
 /// with the blends'. Unchanged where some blend is not proven.
 void blend(const Scene& scene, const PathOptions& options, detail::Planner& planner, PathResult& result) {
@@ -135,7 +131,8 @@ void blend(const Scene& scene, const PathOptions& options, detail::Planner& plan
   BlendOptions blending = options.blending;
   blending.deadline = options.deadline;
   const double floor =
-      std::max(0.0, kBlendFloor * std::min(result.min_clearance - scene.solver.margin, options.free_clearance));
+      std::max(0.0, options.blend_clearance_share *
+                        std::min(result.min_clearance - scene.solver.margin, options.free_clearance));
   const BlendedTrajectory blended = blend_corners(
       result.waypoints, options.timing,
       [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run, floor); }, blending);

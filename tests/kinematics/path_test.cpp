@@ -608,19 +608,20 @@ TEST(PathPlanner, FirstAttemptsOnEveryGoalComeBeforeAnyRetry) {
   EXPECT_GE(after.plan_us, first.plan_us);
 }
 
-// The blended trajectory keeps half of what the planned path keeps above the margin (up to half
-// the free clearance): a blend that cuts its corner closer is passed slower. On generated seed
-// 142 the planned path keeps 2.26 mm; the blend where the tool comes out of wall1 came within
-// 0.36 mm of its rim at full speed; that corner is now slowed, none is a stop.
-TEST(PathPlanner, BlendsKeepHalfThePlannedClearance) {
+// The blended trajectory keeps PathOptions::blend_clearance_share (0.8) of what the planned path
+// keeps above the margin (up to that share of the free clearance): a blend that cuts its corner
+// closer is passed slower. On generated seed 142 the planned path keeps 2.26 mm; the blend where
+// the tool comes out of wall1 came within 0.36 mm of its rim at full speed; that corner is now
+// slowed, none is a stop.
+TEST(PathPlanner, BlendsKeepMostOfThePlannedClearance) {
   const Scene scene = generate_feasible_scene(142).scene;
   const PathResult planned = plan_stopping(scene);
   ASSERT_EQ(planned.status, PathStatus::found) << planned.failure;
   const PathResult blended = expect_valid_path(scene, PathOptions{});
   ASSERT_GT(blended.planned_waypoints, 0) << blended.blend_skipped;
   const double margin = scene.solver.margin;
-  const double floor = 0.5 * std::min(planned.min_clearance - margin, PathOptions{}.free_clearance);
-  EXPECT_GT(floor, 0.9e-3);
+  const double floor = PathOptions{}.blend_clearance_share * std::min(planned.min_clearance - margin, PathOptions{}.free_clearance);
+  EXPECT_GT(floor, 1.5e-3);
   EXPECT_GE(blended.min_clearance, margin + floor);
   EXPECT_GE(blended.slowed_corners, 1);
   EXPECT_EQ(blended.stops, 0);

@@ -170,11 +170,14 @@ struct PathOptions {
   MotionOptions motion;
   TimingLimits timing;
   /// The time stamps pass the corners at speed (path_blending.hpp): the path handed out is then
-  /// the blended trajectory's samples, every chord between them proven, each blend keeping half of
-  /// what the planned path keeps above the margin, up to half of free_clearance (a blend that
-  /// cuts its corner closer is passed slower); false: the planned waypoints themselves, the robot
-  /// stopping at each (path_timing.hpp).
+  /// the blended trajectory's samples, every chord between them proven, each blend keeping
+  /// blend_clearance_share of what the planned path keeps above the margin, up to that share of
+  /// free_clearance (a blend that cuts its corner closer is passed slower, or stopped at); false:
+  /// the planned waypoints themselves, the robot stopping at each (path_timing.hpp).
   bool blend = true;
+  /// 0..1 (above). 0.8: on generated seeds 1..200 the least clearance's 10th percentile is 1.89 mm
+  /// against 1.82 mm at 0.5, the robot stops at 1 of 23573 corners (0) and slows for 28 (23).
+  double blend_clearance_share = 0.8;
   BlendOptions blending;
   std::function<void(const std::string&)> progress;  ///< called about once a second while planning
   Deadline deadline;            ///< checked in every loop of the planner and the goal IK; on expiry: PathStatus::expired
