@@ -248,11 +248,11 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       plan->add_flag("--shorten", options->shorten,
                      "after planning, replace runs of waypoints by straight segments proven to keep the path's own "
                      "least clearance: fewer stops, a shorter path and duration (paper14: 78 -> 16 waypoints, 33 -> "
-                     "14 s), for some tens of milliseconds of proofs; without it, only the paths the pull-back "
-                     "drove by least motion are shortened (their hundreds of small steps, for less time than they "
-                     "took to plan)");
+                     "14 s), for some tens of milliseconds of proofs; without it, every path but the pull-back's "
+                     "along the body's track is shortened (those by least motion and by the middle configurations "
+                     "wander, and are shortened for a small part of what they took to plan)");
   plan->add_flag("--no-shorten", options->no_shorten,
-                 "shorten no path, not even those the pull-back drove by least motion")
+                 "shorten no path, not even those by least motion or by the middle configurations")
       ->excludes(shorten);
   plan->add_flag("--stop-at-waypoints", options->stop_at_waypoints,
                  "write the planned waypoints themselves, timed to stop at each (a trapezoidal profile per "

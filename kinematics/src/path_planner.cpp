@@ -83,8 +83,8 @@ void raise_clearance(const Scene& scene, const PathOptions& options, detail::Pla
 /// Whether PathOptions::shorten asks to shorten the paths planned with `options`.
 bool shortens(const PathOptions& options) {
   return options.shorten == Shortening::always ||
-         (options.shorten == Shortening::least_motion && options.method == PathMethod::pull_back &&
-          options.retraction != Retraction::track);
+         (options.shorten == Shortening::unless_along_track &&
+          (options.method != PathMethod::pull_back || options.retraction != Retraction::track));
 }
 
 /// The path's waypoints shortened (Planner::shortened(): it keeps the least clearance of the path

@@ -685,7 +685,8 @@ TEST(PathPlanner, ProofsSayWhereTheyMeasuredTheLeastClearance) {
 // Shortening (PathOptions::shorten) on the paper's scenes: the path keeps its ends and stays valid
 // by independent 1 mm samples, with under half the waypoints, no less clearance than the path it
 // shortens, less joint-space length and a shorter duration; the waypoints it keeps are the planned
-// path's own, in order (the planned waypoints themselves, not blended).
+// path's own, in order (the planned waypoints themselves, not blended). By default the pull-back's
+// path along the track is left as planned and the middle configurations' is shortened.
 TEST(PathPlanner, ShortenedPathKeepsItsClearanceWithFewerWaypoints) {
   for (const char* name : {"paper12", "paper14"}) {
     SCOPED_TRACE(name);
@@ -707,6 +708,10 @@ TEST(PathPlanner, ShortenedPathKeepsItsClearanceWithFewerWaypoints) {
       while (at < planned.waypoints.size() && planned.waypoints[at] != q) ++at;
       EXPECT_LT(at, planned.waypoints.size()) << "a waypoint the planned path does not have, or out of order";
     }
+    PathOptions middle = stopping_options();
+    middle.method = PathMethod::waypoints;
+    const PathResult middle_path = expect_valid_path(scene, middle);
+    EXPECT_GT(middle_path.shortened_from, static_cast<int>(middle_path.waypoints.size()));
   }
 }
 

@@ -49,7 +49,7 @@
 ///   Pull-back falls back to it for a goal it is stuck on (PathOptions::fallback_to_waypoints);
 ///   PathResult::method then says "waypoints". Its segments are checked by 1 mm samples; one that
 ///   certify_motion() then refuses is replaced by a connection (below) between its ends.
-/// - Shortened (PathOptions::shorten; by default the paths by least motion alone): runs of waypoints
+/// - Shortened (PathOptions::shorten; by default all but those along the track): runs of waypoints
 ///   replaced by straight segments proven to keep the path's own least clearance (path_shortcut.hpp).
 /// - Held orientation (PathOptions::hold_orientation): after either method, the wrist turns the
 ///   tool to the chosen rotation at every waypoint where the motion stays proven
@@ -103,10 +103,13 @@ enum class Retraction { track, least_motion, steered_least_motion };
 /// Which found paths plan_path() shortens (PathOptions::shorten, path_shortcut.hpp).
 enum class Shortening {
   never,
-  /// Those the pull-back drove by least motion (Retraction::least_motion or steered_least_motion):
-  /// hundreds of small steps that wander, shortened for less time than they took to plan
-  /// (generated seed 1023: 305 -> 96 waypoints, 25.6 -> 15.7 s of time stamps).
-  least_motion,
+  /// All but the pull-back's along the body's track (Retraction::track), which are fast and
+  /// follow the body closely: shortening them would cost several times their planning (paper14:
+  /// 13 -> 49 ms). The others, by least motion (hundreds of small steps that wander) and by the
+  /// middle configurations, are shortened for a small part of what they took to plan (generated
+  /// seed 1023: 305 -> 45 waypoints, 25.6 -> 12.8 s of time stamps; paper14's middle
+  /// configurations: 59 -> 21 waypoints, 16.1 -> 12.1 s, 10 ms on 113 ms).
+  unless_along_track,
   always,
 };
 
@@ -151,7 +154,7 @@ struct PathOptions {
   /// where those keep at least the path's own least clearance (path_shortcut.hpp): fewer stops, a
   /// shorter path and duration, for the proofs it costs (paper14 always: 13 -> 49 ms); before the
   /// held orientation.
-  Shortening shorten = Shortening::least_motion;
+  Shortening shorten = Shortening::unless_along_track;
   bool fallback_to_waypoints = true;  ///< pull-back stuck on a goal (after its retries): the middle configurations try it
   int max_depth = 8;            ///< of the connection's subdivision
   int max_checks = 400;         ///< segment checks the connection may spend
