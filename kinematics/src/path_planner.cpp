@@ -123,9 +123,9 @@ void hold_orientation(const Scene& scene, const PathOptions& options, PathResult
 
 /// The path's time stamps passing its corners at speed (path_blending.hpp): its waypoints, proven
 /// by measure(), become the blended trajectory's samples. The blends are proven afresh, keeping
-/// PathOptions::blend_clearance_share of the planned path's clearance; the other chords lie on the path's segments, so
-/// the path's proof holds for them, and its least clearance and configurations measured count
-/// with the blends'. Unchanged where some blend is not proven.
+/// PathOptions::blend_clearance_share of the planned path's clearance; the other chords lie on the
+/// path's segments, so the path's proof holds for them, and its least clearance and configurations
+/// measured count with the blends'. Unchanged where some blend is not proven.
 void blend(const Scene& scene, const PathOptions& options, detail::Planner& planner, PathResult& result) {
   const auto started = Clock::now();
   BlendOptions blending = options.blending;

@@ -351,9 +351,9 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
 // retries, PathResult::attempt 11 and 12) feeds the body back out of every wall while it keeps its
 // clearance, and the path is proven as every other. By default such a path is shortened: on 1023,
 // stopping at each waypoint, planned unshortened (Shortening::never) the same attempt has more than
-// twice the waypoints, a longer joint-space path and a longer duration, and no more clearance. On six's first goal the
-// least motion alone is stuck (L5 against the pillar, L4 against the thin hole's rim); it says how
-// far it fed, and keeps the retraction it proved.
+// twice the waypoints, a longer joint-space path and a longer duration, and no more clearance. On
+// six's first goal the least motion alone is stuck (L5 against the pillar, L4 against the thin
+// hole's rim); it says how far it fed, and keeps the retraction it proved.
 TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
   for (const std::uint64_t seed : {1023u, 1355u, 1807u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
@@ -620,7 +620,8 @@ TEST(PathPlanner, BlendsKeepMostOfThePlannedClearance) {
   const PathResult blended = expect_valid_path(scene, PathOptions{});
   ASSERT_GT(blended.planned_waypoints, 0) << blended.blend_skipped;
   const double margin = scene.solver.margin;
-  const double floor = PathOptions{}.blend_clearance_share * std::min(planned.min_clearance - margin, PathOptions{}.free_clearance);
+  const PathOptions defaults;
+  const double floor = defaults.blend_clearance_share * std::min(planned.min_clearance - margin, defaults.free_clearance);
   EXPECT_GT(floor, 1.5e-3);
   EXPECT_GE(blended.min_clearance, margin + floor);
   EXPECT_GE(blended.slowed_corners, 1);
