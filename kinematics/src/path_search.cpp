@@ -157,7 +157,8 @@ bool Planner::prove_segments(std::vector<Eigen::VectorXd>& path) {
 /// `path` shortened (PathOptions::shorten, path_shortcut.hpp): a straight segment replaces a run
 /// of waypoints where certify_motion() proves it keeping at least the least clearance of the
 /// path's own segments (as the search measures it: a mesh's conservative primitives stand for
-/// it). Unchanged where a segment of `path` is not proven itself, or when the deadline passes.
+/// it). Unchanged where a segment of `path` is not proven itself; where the deadline passes, the
+/// part shortened by then and the rest as planned (every join after it refused: still proven).
 std::vector<Eigen::VectorXd> Planner::shortened(const std::vector<Eigen::VectorXd>& path) {
   report("shortening the path");
   double floor = std::numeric_limits<double>::infinity();
@@ -173,7 +174,7 @@ std::vector<Eigen::VectorXd> Planner::shortened(const std::vector<Eigen::VectorX
     const MotionCheck check = proofs_.certify(scene_, ws_, path[a], path[b], search_motion_);
     return check.valid && check.min_clearance >= floor;
   });
-  return expired_ ? path : shorter;
+  return shorter;
 }
 
 void Planner::report(const std::string& what) {

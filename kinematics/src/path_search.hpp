@@ -156,7 +156,8 @@ class Planner {
   /// `path` shortened (PathOptions::shorten, path_shortcut.hpp): a straight segment replaces a run
   /// of waypoints where certify_motion() proves it keeping at least the least clearance of the
   /// path's own segments (as the search measures it: a mesh's conservative primitives stand for
-  /// it). Unchanged where a segment of `path` is not proven itself, or when the deadline passes.
+  /// it). Unchanged where a segment of `path` is not proven itself; where the deadline passes, the
+  /// part shortened by then and the rest as planned (every join after it refused: still proven).
   std::vector<Eigen::VectorXd> shortened(const std::vector<Eigen::VectorXd>& path);
 
   /// Pushes the waypoints of `path` that keep less than PathOptions::free_clearance above the
