@@ -31,9 +31,12 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_supp
 # FeedCheck's other four tests drive there; and PathPlanner's test of the pull-back's last three
 # retries, which plans five generated scenes through ten attempts each (4.5 s of CPU in Release)
 # by the same code as the pull-back's other tests; and its test of the pushes on a 25-joint arm (3 s
-# in Release; the pushes on the sample scenes and seed 62 run there too). And the checker tests' Python checker is not run again
+# in Release; the pushes on the sample scenes and seed 62 run there too); and its comparison of
+# seed 1023's least-motion path with and without the shortening (two more plans through twelve
+# attempts: 90 s under ASan; the three least-motion paths are shortened there by the test before
+# it). And the checker tests' Python checker is not run again
 # on the sanitizer build's paths (RRSIM_TESTS_SKIP_CHECKER, tests/cli/path_passes_rrcheck.py):
 # rrsim plan still runs under the sanitizers, and the Release suite checks the same paths.
 export RRSIM_TESTS_SKIP_CHECKER=1
 ctest --test-dir "$build" --output-on-failure -j2 --timeout 900 -LE slow \
-  -E '^(FeedCheck\.(LooksAgainOnAFinerLatticeBeforeItBlocks|BlockedMeansFromEveryGoalThePlannerTries)|PathPlanner\.(PullBackLetsTheBodyLagFurtherWhereNothingElsePasses|PushesOnALongArmKeepItsLinksOnTheirSideOfTheWalls))$'
+  -E '^(FeedCheck\.(LooksAgainOnAFinerLatticeBeforeItBlocks|BlockedMeansFromEveryGoalThePlannerTries)|PathPlanner\.(PullBackLetsTheBodyLagFurtherWhereNothingElsePasses|PushesOnALongArmKeepItsLinksOnTheirSideOfTheWalls|LeastMotionPathIsShortenedByDefault))$'

@@ -349,11 +349,9 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
 // beyond; 10 to 16 joints): every attempt that follows the body's track gets stuck, lagging in the
 // wall by the base, and so do the middle configurations. The least-motion retraction (the last two
 // retries, PathResult::attempt 11 and 12) feeds the body back out of every wall while it keeps its
-// clearance, and the path is proven as every other. By default such a path is shortened: on 1023,
-// stopping at each waypoint, planned unshortened (Shortening::never) the same attempt has more than
-// twice the waypoints, a longer joint-space path and a longer duration, and no more clearance. On
-// six's first goal the least motion alone is stuck (L5 against the pillar, L4 against the thin
-// hole's rim); it says how far it fed, and keeps the retraction it proved.
+// clearance, and the path is proven as every other; by default it is shortened. On six's first
+// goal the least motion alone is stuck (L5 against the pillar, L4 against the thin hole's rim); it
+// says how far it fed, and keeps the retraction it proved.
 TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
   for (const std::uint64_t seed : {1023u, 1355u, 1807u}) {
     SCOPED_TRACE("generated seed " + std::to_string(seed));
@@ -364,21 +362,6 @@ TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
     track_only.fallback_to_waypoints = false;
     track_only.retry_by_least_motion = false;
     EXPECT_EQ(plan_path(generate_feasible_scene(seed).scene, track_only).status, PathStatus::stuck);
-    if (seed != 1023u) continue;
-    // Stopping at each waypoint, so that the clearance compared is the paths' own, not the blends'.
-    PathOptions stopping;
-    stopping.fallback_to_waypoints = false;
-    stopping.blend = false;
-    const PathResult shortened = expect_valid_path(generate_feasible_scene(seed).scene, stopping);
-    stopping.shorten = Shortening::never;
-    const PathResult planned = expect_valid_path(generate_feasible_scene(seed).scene, stopping);
-    EXPECT_EQ(planned.attempt, path.attempt);
-    EXPECT_EQ(shortened.attempt, path.attempt);
-    EXPECT_EQ(planned.shortened_from, 0);
-    EXPECT_GT(planned.waypoints.size(), 2 * shortened.waypoints.size());
-    EXPECT_GT(planned.joint_length, shortened.joint_length);
-    EXPECT_GT(planned.t.back(), shortened.t.back());
-    EXPECT_LE(planned.min_clearance, shortened.min_clearance);
   }
   const Scene six = load_sample("six");
   const IkResult goals = goal_solutions(six);
@@ -399,6 +382,29 @@ TEST(PathPlanner, LeastMotionRetractionFeedsTheBodyWhereNoTrackIsFollowed) {
     const MotionCheck check = check_motion(six, ws, stuck.stuck_retraction[k + 1], stuck.stuck_retraction[k]);
     ASSERT_TRUE(check.valid) << "segment " << k << ": " << check.problem;
   }
+}
+
+// By default a path by least motion is shortened: on generated seed 1023, stopping at each
+// waypoint (so that the clearance compared is the paths' own, not the blends'), planned
+// unshortened (Shortening::never) the same attempt has more than twice the waypoints, a longer
+// joint-space path and a longer duration, and no more clearance. (Release suite only:
+// scripts/sanitize.sh leaves it out; the test above runs the same code there.)
+TEST(PathPlanner, LeastMotionPathIsShortenedByDefault) {
+  const Scene scene = generate_feasible_scene(1023).scene;
+  PathOptions stopping;
+  stopping.fallback_to_waypoints = false;
+  stopping.blend = false;
+  const PathResult shortened = expect_valid_path(scene, stopping);
+  EXPECT_EQ(shortened.retraction, Retraction::least_motion);
+  stopping.shorten = Shortening::never;
+  const PathResult planned = expect_valid_path(scene, stopping);
+  EXPECT_EQ(planned.attempt, shortened.attempt);
+  EXPECT_EQ(planned.shortened_from, 0);
+  EXPECT_EQ(shortened.shortened_from, static_cast<int>(planned.waypoints.size()));
+  EXPECT_GT(planned.waypoints.size(), 2 * shortened.waypoints.size());
+  EXPECT_GT(planned.joint_length, shortened.joint_length);
+  EXPECT_GT(planned.t.back(), shortened.t.back());
+  EXPECT_LE(planned.min_clearance, shortened.min_clearance);
 }
 
 // The steered least motion (the last retry): on generated long-arm seed 156 (25 to 40 joints) the
