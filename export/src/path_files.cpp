@@ -157,6 +157,7 @@ std::string path_summary(const Scene& scene, const PathResult& path) {
   if (path.planned_waypoints > 0) {
     out << " (blended: the " << path.planned_waypoints << " planned waypoints sampled as a trajectory that stops at "
         << path.stops << " of its " << path.corners << " corners";
+    if (path.blend_expired) out << " (the time ran out while blending the others)";
     if (path.slowed_corners > 0) out << " and slows for " << path.slowed_corners;
     out << ", every chord between the samples proven)\n";
   } else {

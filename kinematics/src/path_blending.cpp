@@ -190,10 +190,7 @@ class RunProofs {
   explicit RunProofs(const PolylineProof& prove) : prove_(prove) {}
 
   const PathCertificate& operator()(const std::vector<Eigen::VectorXd>& run) {
-    std::string key;
-    for (const Eigen::VectorXd& q : run) {
-      key.append(reinterpret_cast<const char*>(q.data()), static_cast<std::size_t>(q.size()) * sizeof(double));
-    }
+    std::string key = key_of(run);
     const auto found = known_.find(key);
     if (found != known_.end()) return found->second;
     PathCertificate proof;
@@ -201,7 +198,21 @@ class RunProofs {
     return known_.emplace(std::move(key), std::move(proof)).first->second;
   }
 
+  /// The proof of `run` made already; null when it has not been proven.
+  const PathCertificate* known(const std::vector<Eigen::VectorXd>& run) const {
+    const auto found = known_.find(key_of(run));
+    return found == known_.end() ? nullptr : &found->second;
+  }
+
  private:
+  static std::string key_of(const std::vector<Eigen::VectorXd>& run) {
+    std::string key;
+    for (const Eigen::VectorXd& q : run) {
+      key.append(reinterpret_cast<const char*>(q.data()), static_cast<std::size_t>(q.size()) * sizeof(double));
+    }
+    return key;
+  }
+
   const PolylineProof& prove_;
   std::unordered_map<std::string, PathCertificate> known_;
 };
@@ -258,7 +269,9 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
     samples.back().q = distinct.back();
     // Each blend's chords, proven as one polyline; every other chord lies on a segment of the
     // path, whose own proof holds for it.
-    std::vector<std::size_t> failed;
+    // After the deadline no proof is begun: a blend proven by then (the same samples) is kept,
+    // and every other corner becomes a stop, whose samples lie on the path's segments.
+    std::vector<std::size_t> failed, late;
     result.proof = MotionCheck{};
     result.proof.min_clearance = result.proof.mesh_clearance = kUnmeasured;
     for (std::size_t begin = 0; begin + 1 < samples.size();) {
@@ -266,23 +279,24 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
       std::size_t end = begin + 1;
       while (end + 1 < samples.size() && samples[end + 1].blend == blend) ++end;
       if (blend >= 0) {
-        if (options.deadline.expired()) {
-          result.proven = false;
-          result.expired = true;
-          return result;
-        }
         std::vector<Eigen::VectorXd> run;
         for (std::size_t i = begin; i <= end; ++i) run.push_back(samples[i].q);
-        const PathCertificate& proof = proven(run);
-        add_check(result.proof, proof.check);
-        if (!proof.check.valid) failed.push_back(static_cast<std::size_t>(blend));
+        result.expired = result.expired || options.deadline.expired();
+        const PathCertificate* proof = result.expired ? proven.known(run) : &proven(run);
+        if (proof != nullptr) add_check(result.proof, proof->check);
+        if (proof == nullptr || (result.expired && !proof->check.valid)) {
+          late.push_back(static_cast<std::size_t>(blend));
+        } else if (!proof->check.valid) {
+          failed.push_back(static_cast<std::size_t>(blend));
+        }
       }
       begin = end;
     }
-    if (failed.empty()) break;
+    if (failed.empty() && late.empty()) break;
+    for (const std::size_t k : late) modes[k] = {.stop = true};
     std::sort(failed.begin(), failed.end());
     failed.erase(std::unique(failed.begin(), failed.end()), failed.end());
-    bool demoted = false;
+    bool demoted = !late.empty();
     for (const std::size_t k : failed) demoted = demote(modes, k, options) || demoted;
     if (!demoted) {
       result.proven = false;

@@ -87,12 +87,18 @@ bool shortens(const PathOptions& options) {
           (options.method != PathMethod::pull_back || options.retraction != Retraction::track));
 }
 
+/// Of the time left when the shortening begins, the share it may take: the rest is the blend's
+/// (a path shortened in part and blended stops at fewer corners than one shortened further and
+/// not blended at all).
+constexpr double kShorteningShareOfTimeLeft = 0.5;
+
 /// The path's waypoints shortened (Planner::shortened(): it keeps the least clearance of the path
 /// it is given, so after raise_clearance() the pushed one), measured again; left as they were
 /// should that final check refuse them (it does not: every segment kept was proven).
 void shorten(const Scene& scene, const PathOptions& options, detail::Planner& planner, PathResult& result) {
   const std::size_t planned = result.waypoints.size();
-  std::vector<Eigen::VectorXd> shorter = planner.shortened(result.waypoints);
+  const Deadline stop = Deadline::after(kShorteningShareOfTimeLeft * options.deadline.seconds_left());
+  std::vector<Eigen::VectorXd> shorter = planner.shortened(result.waypoints, stop);
   if (shorter.size() == planned) return;
   PathResult before = result;
   result.waypoints = std::move(shorter);
@@ -136,7 +142,7 @@ void blend(const Scene& scene, const PathOptions& options, detail::Planner& plan
   const BlendedTrajectory blended = blend_corners(
       result.waypoints, options.timing,
       [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run, floor); }, blending);
-  if (!blended.proven) {
+  if (!blended.proven || blended.stops == blended.corners) {
     result.blend_skipped = blended.expired ? "the time ran out while blending" : "a blend could not be proven";
     return;
   }
@@ -157,6 +163,7 @@ void blend(const Scene& scene, const PathOptions& options, detail::Planner& plan
   sampled.corners = blended.corners;
   sampled.stops = blended.stops;
   sampled.slowed_corners = blended.slowed;
+  sampled.blend_expired = blended.expired;
   sampled.blend_us = std::chrono::duration<double, std::micro>(Clock::now() - started).count();
   result = std::move(sampled);
 }

@@ -154,12 +154,7 @@ bool Planner::prove_segments(std::vector<Eigen::VectorXd>& path) {
   return true;
 }
 
-/// `path` shortened (PathOptions::shorten, path_shortcut.hpp): a straight segment replaces a run
-/// of waypoints where certify_motion() proves it keeping at least the least clearance of the
-/// path's own segments (as the search measures it: a mesh's conservative primitives stand for
-/// it). Unchanged where a segment of `path` is not proven itself; where the deadline passes, the
-/// part shortened by then and the rest as planned (every join after it refused: still proven).
-std::vector<Eigen::VectorXd> Planner::shortened(const std::vector<Eigen::VectorXd>& path) {
+std::vector<Eigen::VectorXd> Planner::shortened(const std::vector<Eigen::VectorXd>& path, const Deadline& stop) {
   report("shortening the path");
   double floor = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k + 1 < path.size(); ++k) {
@@ -169,7 +164,7 @@ std::vector<Eigen::VectorXd> Planner::shortened(const std::vector<Eigen::VectorX
     floor = std::min(floor, check.min_clearance);
   }
   std::vector<Eigen::VectorXd> shorter = shortcut_path(path, [&](std::size_t a, std::size_t b) {
-    if (out_of_time()) return false;
+    if (out_of_time() || stop.expired()) return false;
     report("shortening the path");
     const MotionCheck check = proofs_.certify(scene_, ws_, path[a], path[b], search_motion_);
     return check.valid && check.min_clearance >= floor;

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
+#include <thread>
 
 namespace rrsim {
 namespace {
@@ -137,7 +139,7 @@ TEST(PathBlending, ACornerWhoseBlendIsNotProvenIsSlowedThenStopped) {
   }
 }
 
-TEST(PathBlending, AnExpiredDeadlineLeavesTheTrajectoryUnproven) {
+TEST(PathBlending, AnExpiredDeadlineStopsAtEveryCorner) {
   const Path path{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1)};
   int proofs = 0;
   const PolylineProof prove = [&](const Path&) {
@@ -145,14 +147,49 @@ TEST(PathBlending, AnExpiredDeadlineLeavesTheTrajectoryUnproven) {
     return PathCertificate{};
   };
   const BlendedTrajectory late = blend_corners(path, {}, prove, {.deadline = Deadline::after(0.0)});
-  EXPECT_FALSE(late.proven);
+  EXPECT_TRUE(late.proven) << "a stop's samples lie on the path's segments";
   EXPECT_TRUE(late.expired);
   EXPECT_EQ(proofs, 0) << "no proof is begun after the deadline";
+  EXPECT_EQ(late.stops, 1);
+  EXPECT_NEAR(late.t.back(), time_parameterise(path, {}).back(), 1e-9);
+  EXPECT_NE(std::find(late.waypoints.begin(), late.waypoints.end(), path[1]), late.waypoints.end());
+  expect_within_limits(late, {});
   const BlendedTrajectory in_time = blend_corners(path, {}, prove, {.deadline = Deadline::after(60.0)});
   EXPECT_TRUE(in_time.proven);
   EXPECT_FALSE(in_time.expired);
   EXPECT_EQ(in_time.stops, 0);
   EXPECT_GT(proofs, 0);
+}
+
+TEST(PathBlending, BlendsProvenBeforeTheDeadlineAreKeptAndTheOtherCornersStop) {
+  // Corners far apart: no blend's window reaches the next corner's, so stopping at one corner
+  // leaves the others' blends as they were.
+  const Path path{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 1),
+                  Eigen::Vector2d(2, 2)};
+  const Deadline deadline = Deadline::after(1.0);
+  int proofs = 0;
+  const PolylineProof prove = [&](const Path&) {
+    ++proofs;
+    while (!deadline.expired()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return PathCertificate{};
+  };
+  const BlendedTrajectory b = blend_corners(path, {}, prove, {.deadline = deadline});
+  EXPECT_TRUE(b.proven);
+  EXPECT_TRUE(b.expired);
+  EXPECT_EQ(proofs, 1) << "the deadline passed during the first proof";
+  EXPECT_EQ(b.corners, 3);
+  EXPECT_EQ(b.stops, 2);
+  const auto sampled = [&](const Eigen::VectorXd& q) {
+    return std::find(b.waypoints.begin(), b.waypoints.end(), q) != b.waypoints.end();
+  };
+  EXPECT_FALSE(sampled(path[1])) << "the first corner's blend, proven in time, cuts it";
+  EXPECT_TRUE(sampled(path[2])) << "a stop is at the waypoint itself";
+  EXPECT_TRUE(sampled(path[3]));
+  expect_within_limits(b, {});
+  const BlendedTrajectory unlimited = blend_corners(path, {}, nullptr);
+  EXPECT_EQ(unlimited.stops, 0);
+  EXPECT_LT(unlimited.t.back(), b.t.back());
+  EXPECT_LT(b.t.back(), time_parameterise(path, {}).back());
 }
 
 TEST(PathBlending, TheSamplePeriodSetsHowDenselyTheBlendsAreSampled) {

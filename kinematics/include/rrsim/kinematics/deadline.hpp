@@ -3,7 +3,9 @@
 /// A cooperative time budget: solvers check expired() in their outer loops and stop there,
 /// reporting that the budget ran out. A default-constructed Deadline never expires.
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
 #include <optional>
 
 namespace rrsim {
@@ -29,6 +31,12 @@ class Deadline {
 
   /// Whether the limit has passed (always false when unlimited).
   bool expired() const { return at_ && Clock::now() >= *at_; }
+
+  /// Seconds until the limit (0 once it has passed; +inf when unlimited).
+  double seconds_left() const {
+    if (!at_) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(*at_ - Clock::now()).count());
+  }
 
  private:
   std::optional<Clock::time_point> at_;

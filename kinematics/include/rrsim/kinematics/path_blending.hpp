@@ -18,7 +18,8 @@
 /// not overlap (tau at k + tau at k + 1 <= T_k); a corner whose blend failed its proof is passed
 /// slower (both its segments at half, then a quarter of their speed: T doubled, then quadrupled),
 /// since a blend's deviation from the corner grows with the square of the speed, and after that it
-/// is a stop.
+/// is a stop. Once the deadline has passed no proof is begun: a corner whose blend (the same
+/// samples) was proven by then keeps it, and every other becomes a stop.
 ///
 /// The trajectory is handed out as samples: the waypoints of a path (spec section 4) between
 /// which the robot moves linearly, each with its time. Each blend or stop window is sampled at
@@ -45,7 +46,7 @@ namespace rrsim {
 struct BlendOptions {
   double sample_period = 0.02;  ///< seconds between samples within a blend or stop window
   int slower_tries = 2;         ///< halvings of a corner's speed before it becomes a stop
-  Deadline deadline{};          ///< checked before each blend's proof; on expiry the trajectory is not proven (plan_path() sets it to PathOptions::deadline)
+  Deadline deadline{};          ///< checked before each blend's proof; after it no proof is begun, and the corners not proven by then are stops (plan_path() sets it to PathOptions::deadline)
 };
 
 /// A sampled trajectory: the path's new waypoints and their times.
@@ -56,7 +57,7 @@ struct BlendedTrajectory {
   int stops = 0;                           ///< of those, where the robot stops
   int slowed = 0;                          ///< of those passed at speed, how many at a reduced speed
   bool proven = true;                      ///< every blend passed its proof (else the samples are of no use)
-  bool expired = false;                    ///< not proven because the deadline passed first
+  bool expired = false;                    ///< the deadline passed: the corners whose blends were not proven by then are stops
   /// The blends' proofs together: valid when every blend's is, their least clearances, the
   /// configurations measured (the chords on the path's segments are not in it).
   MotionCheck proof;

@@ -199,6 +199,7 @@ struct PathResult {
   int corners = 0;                        ///< inner waypoints as planned
   int stops = 0;                          ///< of those, where the robot stops (all of them when not blended)
   int slowed_corners = 0;                 ///< of those passed at speed, how many slower than the limits allow
+  bool blend_expired = false;             ///< the time ran out while blending: the corners not proven by then are stops
   /// Blending was asked for but the path stops at its waypoints: why (the time ran out, or some
   /// blend could be neither proven nor made a stop); empty otherwise.
   std::string blend_skipped;
