@@ -44,6 +44,7 @@ struct PlanOptions {
   bool no_shorten = false;       ///< PathOptions::shorten = Shortening::never
   bool stop_at_waypoints = false;  ///< !PathOptions::blend
   double sample_period = BlendOptions{}.sample_period;  ///< seconds, BlendOptions::sample_period
+  double blend_clearance = PathOptions{}.blend_clearance_share;  ///< PathOptions::blend_clearance_share
 };
 
 /// The tool rotation `--hold-orientation` names: the goal's, the start's, or roll,pitch,yaw in degrees.
@@ -157,6 +158,7 @@ int run_plan(const PlanOptions& options) {
   if (options.no_shorten) plan.shorten = Shortening::never;
   plan.blend = !options.stop_at_waypoints;
   plan.blending.sample_period = options.sample_period;
+  plan.blend_clearance_share = options.blend_clearance;
   if (!options.pull_joint.empty()) {
     if (options.method != PathMethod::pull_back) {
       throw InputError("command line", 0, "--pull-joint", "a pulling joint needs --method pull-back");
@@ -263,6 +265,11 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                    "seconds between the samples written inside a blend or a stop (default 0.02; a constant-velocity "
                    "stretch is one chord whatever the period)")
       ->check(CLI::Range(0.001, 1.0));
+  plan->add_option("--blend-clearance", options->blend_clearance,
+                   "the share of the planned path's clearance above the margin (up to that share of the free "
+                   "clearance) each blend keeps; a blend that cuts its corner closer is passed slower, or stopped "
+                   "at (default 0.8; 0: the margin alone, 1: all of it)")
+      ->check(CLI::Range(0.0, 1.0));
   plan->add_option("--seed", options->seed, "seed of the random middle configurations (default 1)");
   add_timeout_option(*plan, options->timeout);
   plan->callback([options, &exit_code] { exit_code = run_plan(*options); });

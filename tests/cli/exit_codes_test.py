@@ -44,6 +44,8 @@ def main():
         (["plan", paper14, "--timeout", "0.001"], 1, "time budget of 0.001 s exhausted while "),  # solving or planning
         (["plan", paper14, "--sample-period", "0"], 2, "--sample-period"),
         (["plan", paper14, "--sample-period", "5"], 2, "--sample-period"),
+        (["plan", paper14, "--blend-clearance", "1.5"], 2, "--blend-clearance"),
+        (["plan", paper14, "--blend-clearance", "much"], 2, "--blend-clearance"),
         (["plan", paper14, "--shorten", "--no-shorten"], 2, "--shorten excludes --no-shorten"),
     ]
     stuck_dir = os.path.join(tmp, "stuck")
