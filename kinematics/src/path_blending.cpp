@@ -254,6 +254,7 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
   CornerTiming timing(distinct, limits);
   RunProofs proven(prove);
   std::vector<Sample> samples;
+  bool past_deadline = false;
   for (;;) {
     std::vector<Window> windows = timing.windows(modes);
     if (windows.empty()) {
@@ -281,10 +282,10 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
       if (blend >= 0) {
         std::vector<Eigen::VectorXd> run;
         for (std::size_t i = begin; i <= end; ++i) run.push_back(samples[i].q);
-        result.expired = result.expired || options.deadline.expired();
-        const PathCertificate* proof = result.expired ? proven.known(run) : &proven(run);
+        past_deadline = past_deadline || options.deadline.expired();
+        const PathCertificate* proof = past_deadline ? proven.known(run) : &proven(run);
         if (proof != nullptr) add_check(result.proof, proof->check);
-        if (proof == nullptr || (result.expired && !proof->check.valid)) {
+        if (proof == nullptr || (past_deadline && !proof->check.valid)) {
           late.push_back(static_cast<std::size_t>(blend));
         } else if (!proof->check.valid) {
           failed.push_back(static_cast<std::size_t>(blend));
@@ -294,6 +295,7 @@ BlendedTrajectory blend_corners(const std::vector<Eigen::VectorXd>& path, const 
     }
     if (failed.empty() && late.empty()) break;
     for (const std::size_t k : late) modes[k] = {.stop = true};
+    result.expired = result.expired || !late.empty();
     std::sort(failed.begin(), failed.end());
     failed.erase(std::unique(failed.begin(), failed.end()), failed.end());
     bool demoted = !late.empty();

@@ -131,7 +131,8 @@ void hold_orientation(const Scene& scene, const PathOptions& options, PathResult
 /// by measure(), become the blended trajectory's samples. The blends are proven afresh, keeping
 /// PathOptions::blend_clearance_share of the planned path's clearance; the other chords lie on the
 /// path's segments, so the path's proof holds for them, and its least clearance and configurations
-/// measured count with the blends'. Unchanged where some blend is not proven.
+/// measured count with the blends'. Where the deadline passes, the blends proven by then are kept
+/// and the robot stops at the other corners (blend_corners()); unchanged where none was proven.
 void blend(const Scene& scene, const PathOptions& options, detail::Planner& planner, PathResult& result) {
   const auto started = Clock::now();
   BlendOptions blending = options.blending;
@@ -142,7 +143,9 @@ void blend(const Scene& scene, const PathOptions& options, detail::Planner& plan
   const BlendedTrajectory blended = blend_corners(
       result.waypoints, options.timing,
       [&](const std::vector<Eigen::VectorXd>& run) { return planner.certify_final(run, floor); }, blending);
-  if (!blended.proven || blended.stops == blended.corners) {
+  // Every corner a stop because the time ran out before any blend was proven: the waypoints as
+  // planned say the same with fewer samples.
+  if (!blended.proven || (blended.expired && blended.stops == blended.corners)) {
     result.blend_skipped = blended.expired ? "the time ran out while blending" : "a blend could not be proven";
     return;
   }

@@ -56,11 +56,18 @@ TEST(FeedCheck, BlocksAWallNearTheBaseItsJointsCannotFeed) {
   EXPECT_GE(check.furthest_arc, check.goal_arc);
   EXPECT_LT(check.furthest_arc, check.needed_arc - 0.1) << describe(scene, check, options);
   EXPECT_GT(check.nodes, 1000);
-  EXPECT_EQ(plan_path(scene).status, PathStatus::stuck);
   const std::string line = describe(scene, check, options);
   EXPECT_NE(line.find("wall1"), std::string::npos) << line;
   EXPECT_NE(line.find("J1..J5"), std::string::npos) << line;
   EXPECT_NE(line.find("no way found"), std::string::npos) << line;
+}
+
+// Where the lattice blocks seed 1's first wall (above), the planner, with all its retries and the
+// middle configurations, is stuck too. (Release suite only: scripts/sanitize.sh leaves it out, a
+// plan through every attempt on every goal, 75 s there; the sanitizer run plans failing scenes in
+// PathPlanner's tests.)
+TEST(FeedCheck, ThePlannerIsStuckWhereTheLatticeBlocks) {
+  EXPECT_EQ(plan_path(generate_feasible_scene(1).scene).status, PathStatus::stuck);
 }
 
 // Where the pull-back gets through, the joints before the first wall feed it: seeds 25 (a thick
