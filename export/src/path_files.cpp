@@ -67,6 +67,8 @@ std::string path_json(const Scene& scene, const PathResult& path) {
   if (path.method == "pull-back")
     doc["stats"]["retraction"] = retraction_name(path.retraction);
   if (path.clearance_pushed > 0) doc["stats"]["clearance_before_push"] = path.clearance_before_push;
+  if (!path.blend_skipped.empty()) doc["stats"]["blend_skipped"] = path.blend_skipped;
+  if (path.blend_expired) doc["stats"]["blend_expired"] = true;
   if (!path.pull_joint_stop.empty()) {
     doc["stats"]["pull_joint"] = path.pull_joint;
     doc["stats"]["pull_joint_retraction"] = path.pull_joint_retraction;

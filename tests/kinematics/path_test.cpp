@@ -1285,6 +1285,16 @@ TEST(PathFiles, JsonReadsBackAndCsvHasOneRowPerWaypoint) {
   steered.retraction = Retraction::steered_least_motion;
   EXPECT_NE(path_json(scene, steered).find("\"retraction\": \"steered-least-motion\""), std::string::npos);
   EXPECT_NE(path_summary(scene, steered).find("by least motion steered along the feed check's way"), std::string::npos);
+  EXPECT_EQ(json.find("blend_skipped"), std::string::npos);
+  EXPECT_EQ(json.find("blend_expired"), std::string::npos);
+  PathResult unblended = path;
+  unblended.blend_skipped = "the time ran out while blending";
+  EXPECT_NE(path_json(scene, unblended).find("\"blend_skipped\": \"the time ran out while blending\""), std::string::npos);
+  PathResult cut_short = path;
+  cut_short.planned_waypoints = 2;
+  cut_short.blend_expired = true;
+  EXPECT_NE(path_json(scene, cut_short).find("\"blend_expired\": true"), std::string::npos);
+  EXPECT_NE(path_summary(scene, cut_short).find("(the time ran out while blending the others)"), std::string::npos);
   {
     std::ofstream out(file);
     out << json;
