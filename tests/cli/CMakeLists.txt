@@ -116,6 +116,12 @@ add_test(NAME cli.plan_passes_rrcheck.paper12_coarse_samples
                  --rrsim $<TARGET_FILE:rrsim> --rrcheck ${RRCHECK} --python ${RRSIM_PYTHON}
                  --scene ${PROJECT_SOURCE_DIR}/samples/paper12.yaml -- --sample-period 0.1)
 set_tests_properties(cli.plan_passes_rrcheck.paper12_coarse_samples PROPERTIES TIMEOUT 300)
+# `--blend-clearance`: the blends of generated seed 142 keep 80% of the planned clearance by
+# default, the margin alone with 0 (blend_clearance_test.py).
+add_test(NAME cli.plan_blend_clearance
+         COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/blend_clearance_test.py
+                 --rrsim $<TARGET_FILE:rrsim> --scene ${CMAKE_CURRENT_SOURCE_DIR}/data/generated_142.yaml)
+set_tests_properties(cli.plan_blend_clearance PROPERTIES TIMEOUT 300)
 # The desk must get a path too; its goal lies beside the books, so the path may cross no wall.
 add_test(NAME cli.plan_passes_rrcheck.desk
          COMMAND ${RRSIM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/path_passes_rrcheck.py
