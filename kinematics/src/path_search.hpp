@@ -159,7 +159,7 @@ class Planner {
   /// it). Unchanged where a segment of `path` is not proven itself; where the deadline passes, the
   /// part shortened by then and the rest as planned (every join after it refused: still proven); the
   /// same where `stop` passes first.
-  std::vector<Eigen::VectorXd> shortened(const std::vector<Eigen::VectorXd>& path, const Deadline& stop = {});
+  std::vector<Eigen::VectorXd> shortened(const std::vector<Eigen::VectorXd>& path, const Deadline& stop);
 
   /// Pushes the waypoints of `path` that keep less than PathOptions::free_clearance above the
   /// margin off the obstacles they are near (the least joint motion that lifts the distances near
