@@ -14,8 +14,10 @@
 #include "rrsim/kinematics/ik_solver.hpp"
 #include "rrsim/kinematics/path_events.hpp"
 #include "rrsim/kinematics/path_timing.hpp"
+#include "rrsim/kinematics/progress.hpp"
 
 #include <charconv>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -150,7 +152,7 @@ int run_plan(const PlanOptions& options) {
     plan.timing.max_acceleration = options.max_acceleration;
     plan.timing.acceleration.clear();
   }
-  plan.progress = [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; };
+  plan.progress = at_most_every(std::chrono::seconds(1), [](const std::string& what) { std::cerr << "rrsim plan: " << what << "\n"; });
   plan.deadline = deadline_after(options.timeout);
   if (!options.hold_orientation.empty()) plan.hold_orientation = held_rotation(scene, options.hold_orientation);
   plan.hold_wrist_turn_per_metre = options.hold_wrist_rate;

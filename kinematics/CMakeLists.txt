@@ -36,4 +36,5 @@ rrsim_add_layer(kinematics
     src/middle_configurations.cpp
     src/tree_connect.cpp
     src/feed_check.cpp
+    src/progress.cpp
   PUBLIC_DEPENDS rrsim::geometry)

@@ -161,13 +161,9 @@ class MiddlePlanner {
     return expired_;
   }
 
-  /// Tells options.progress where the tool is, at most about once a second.
+  /// Tells options.progress where the tool is.
   void report(double s) {
-    if (!options_.progress) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_report_ < std::chrono::seconds(1)) return;
-    last_report_ = now;
-    options_.progress("middle configurations, tool " + where(s));
+    if (options_.progress) options_.progress("middle configurations, tool " + where(s));
   }
   bool was_expired() const { return expired_; }
   std::string failure() const { return failure_; }
@@ -371,7 +367,6 @@ class MiddlePlanner {
   std::string failure_, last_problem_;
   int solves_ = 0, checks_ = 0;
   bool expired_ = false;
-  std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace

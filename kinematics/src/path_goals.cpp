@@ -30,6 +30,11 @@ bool add_goals(const Scene& scene, const PathOptions& options, double extra, Pat
     roomier = scene;
     roomier.solver.margin += extra;
   }
+  if (extra > 0.0 && options.progress) {
+    std::ostringstream what;
+    what << "solving the goal again keeping " << extra * 1000.0 << " mm more clearance";
+    options.progress(what.str());
+  }
   const IkResult ik = solve_ik(extra > 0.0 ? roomier : scene, ik_options);
   if (ik.expired) {
     goals.expired = true;
@@ -47,6 +52,16 @@ bool add_goals(const Scene& scene, const PathOptions& options, double extra, Pat
     if (goals.own == 0) goals.failure = ik.failure;
   }
   return !goals.goals.empty();
+}
+
+/// Goal i (0-based) of path_goals() as the progress lines name it: "goal 3 (6 mm more room), first
+/// attempt".
+std::string goal_name(std::size_t i, double extra_clearance, bool first_attempt) {
+  std::ostringstream name;
+  name << "goal " << i + 1;
+  if (extra_clearance > 0.0) name << " (" << extra_clearance * 1000.0 << " mm more room)";
+  if (first_attempt) name << ", first attempt";
+  return name.str();
 }
 
 /// Whether the path found keeps less than the free clearance and its goal, which the pushes do not
@@ -109,9 +124,11 @@ PathResult plan_path(const Scene& scene, const PathOptions& options) {
   // Goal i planned: by its first attempt alone, or in full (after its first attempt where the first
   // pass made it).
   const auto attempt_on = [&](std::size_t i, bool first_attempt) {
-    PathResult attempt = first_attempt      ? plan_path(scene, goals.goals[i].q, first_only)
-                         : i < firsts.size() ? plan_path_after_first(scene, goals.goals[i].q, options, std::move(firsts[i]))
-                                             : plan_path(scene, goals.goals[i].q, options);
+    PathOptions on_goal = first_attempt ? first_only : options;
+    on_goal.progress = within(options.progress, goal_name(i, goals.goals[i].extra_clearance, first_attempt));
+    PathResult attempt = first_attempt      ? plan_path(scene, goals.goals[i].q, on_goal)
+                         : i < firsts.size() ? plan_path_after_first(scene, goals.goals[i].q, on_goal, std::move(firsts[i]))
+                                             : plan_path(scene, goals.goals[i].q, on_goal);
     attempt.goal_extra_clearance = goals.goals[i].extra_clearance;
     return attempt;
   };

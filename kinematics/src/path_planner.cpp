@@ -388,7 +388,9 @@ PathResult plan_path_after_first(const Scene& scene, const Eigen::VectorXd& goal
     if (options.pull_joint < 0 && result.pull_joint > 0) retried.pull_joint = result.pull_joint;
     const std::vector<PathOptions> retries = retry_options(retried);
     for (std::size_t k = 0; k < retries.size() && result.status == PathStatus::stuck; ++k) {
-      PathResult again = plan_once(scene, goal_q, retries[k]);
+      PathOptions retry = retries[k];
+      retry.progress = within(retries[k].progress, "retry " + std::to_string(k + 1) + " of " + std::to_string(retries.size()));
+      PathResult again = plan_once(scene, goal_q, retry);
       // Stuck again: the failure reported is the attempt's that came back furthest.
       if (again.status == PathStatus::stuck && !came_back_further(again, result)) continue;
       result = std::move(again);

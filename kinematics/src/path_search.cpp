@@ -174,11 +174,7 @@ std::vector<Eigen::VectorXd> Planner::shortened(const std::vector<Eigen::VectorX
 
 void Planner::report(const std::string& what) {
   phase_ = what;
-  if (!options_.progress) return;
-  const auto now = Clock::now();
-  if (now - last_report_ < std::chrono::seconds(1)) return;
-  last_report_ = now;
-  options_.progress(what);
+  if (options_.progress) options_.progress(what);
 }
 
 }  // namespace rrsim::detail

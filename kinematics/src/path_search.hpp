@@ -64,8 +64,8 @@ struct WallCrossing {
 class Planner {
  public:
   Planner(const Scene& scene, const PathOptions& options)
-      : scene_(scene), options_(options), search_motion_(options.motion), ws_(scene.robot), rng_(options.seed), started_(Clock::now()),
-        last_report_(started_), checks_left_(options.max_checks), levers_(motion_levers(scene.robot)) {
+      : scene_(scene), options_(options), search_motion_(options.motion), ws_(scene.robot), rng_(options.seed),
+        checks_left_(options.max_checks), levers_(motion_levers(scene.robot)) {
     // Every link against every obstacle and every non-adjacent link: one-sided rows, zero while clear.
     const int n = scene.robot.dof();
     for (int link = 1; link <= n; ++link) {
@@ -297,7 +297,6 @@ class Planner {
   SegmentProofs proofs_;
   KinematicsWorkspace ws_;
   std::mt19937_64 rng_;
-  Clock::time_point started_, last_report_;
   int checks_left_ = 0;
   std::vector<double> levers_;  ///< motion_levers() of the robot: the motion proof's bound
   std::vector<WallCrossing> crossings_;

@@ -2,6 +2,7 @@
 """Exit status and messages of `rrsim` for good and bad invocations (spec section 5)."""
 import argparse
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -56,6 +57,9 @@ def main():
         for needle in ("the one the pull-back came back furthest from", "attempts on this goal: "):
             if needle not in out:
                 return "the message does not say " + repr(needle)
+        # Seconds of retries: the progress lines (one a second) name the goal and the retry.
+        if not re.search(r"^rrsim plan: goal \d+[^\n]*: retry \d+ of 13: ", out, re.M):
+            return "no progress line names a goal and a retry"
         for name in ("stuck.png", "stuck_sheet.png"):
             png = os.path.join(stuck_dir, name)
             if not os.path.isfile(png):

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +25,7 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <variant>
 
 namespace rrsim {
@@ -286,6 +288,42 @@ TEST(PathPlanner, StuckPullBackKeepsTheRetractionItProved) {
   EXPECT_TRUE(found.stuck_retraction.empty());
 }
 
+// One line a period reaches the user, however many planners share the callback: the first a
+// whole period after it was made, then none until the next period is over.
+TEST(Progress, AtMostEveryPassesOneLineAPeriodSharedByItsCopies) {
+  std::vector<std::string> lines;
+  const ProgressReport report = at_most_every(std::chrono::milliseconds(300), [&](const std::string& what) { lines.push_back(what); });
+  const ProgressReport copy = report;
+  report("too early");
+  EXPECT_TRUE(lines.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(350));
+  copy("after a period");
+  report("too early again");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines.front(), "after a period");
+  EXPECT_FALSE(at_most_every(std::chrono::seconds(1), {}));
+}
+
+TEST(Progress, WithinNamesThePartOfTheWork) {
+  std::vector<std::string> lines;
+  const ProgressReport report = within(within([&](const std::string& what) { lines.push_back(what); }, "goal 2"), "retry 4 of 13");
+  report("sliding back, 120 steps");
+  EXPECT_EQ(lines, std::vector<std::string>{"goal 2: retry 4 of 13: sliding back, 120 steps"});
+  EXPECT_FALSE(within({}, "goal 1"));
+}
+
+// plan_path() over the scene's goals names the goal and the attempt in each line: paper14 plans
+// on the first attempt on its first goal.
+TEST(Progress, PlanLinesNameTheGoalAndTheAttempt) {
+  std::vector<std::string> lines;
+  PathOptions options;
+  options.progress = at_most_every(std::chrono::seconds(0), [&](const std::string& what) { lines.push_back(what); });
+  const PathResult path = plan_path(load_sample("paper14"), options);
+  ASSERT_EQ(path.status, PathStatus::found) << path.failure;
+  ASSERT_FALSE(lines.empty());
+  for (const std::string& line : lines) EXPECT_EQ(line.rfind("goal 1, first attempt: ", 0), 0u) << line;
+}
+
 /// "pull-back stuck after X m of retraction ...": X.
 double stuck_after(const std::string& failure) {
   const std::string lead = "pull-back stuck after ";
@@ -304,7 +342,14 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   PathOptions first_only = options;
   first_only.retry = false;
   const PathResult first = plan_path(scene, goals.solutions.front().q, first_only);
+  std::vector<std::string> lines;  // every progress line (no period between them)
+  options.progress = at_most_every(std::chrono::seconds(0), [&](const std::string& what) { lines.push_back(what); });
   const PathResult furthest = plan_path(scene, goals.solutions.front().q, options);
+  // Each retry's lines name it.
+  for (const std::string retry : {"retry 1 of 13: ", "retry 13 of 13: "}) {
+    EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [&](const std::string& line) { return line.rfind(retry, 0) == 0; }))
+        << "no line begins with " << retry;
+  }
   ASSERT_EQ(first.status, PathStatus::stuck);
   ASSERT_EQ(furthest.status, PathStatus::stuck);
   EXPECT_GE(furthest.stuck_retraction_length, first.stuck_retraction_length);

@@ -33,6 +33,7 @@
 
 #include "rrsim/kinematics/deadline.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
+#include "rrsim/kinematics/progress.hpp"
 
 #include <functional>
 #include <string>
@@ -57,7 +58,9 @@ struct MiddleConfigurationOptions {
   int tree_checks = 20000;       ///< segment proofs of the random trees from the start to the arm come back (0: none)
   MotionOptions motion;          ///< the motion check between waypoints
   Deadline deadline;             ///< checked before every solve and every segment check
-  std::function<void(const std::string&)> progress;  ///< called about once a second while planning
+  /// Called with what the planner is doing each time it moves on (often: wrap a user's callback
+  /// in at_most_every(), progress.hpp); plan_path() names the goal and the attempt in each line.
+  ProgressReport progress;
 };
 
 /// What plan_middle_configurations() found.

@@ -77,6 +77,7 @@
 #include "rrsim/kinematics/path_events.hpp"
 #include "rrsim/kinematics/path_timing.hpp"
 #include "rrsim/kinematics/path_validity.hpp"
+#include "rrsim/kinematics/progress.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -182,7 +183,9 @@ struct PathOptions {
   /// against 1.82 mm at 0.5, the robot stops at 1 of 23573 corners (0) and slows for 28 (23).
   double blend_clearance_share = 0.8;
   BlendOptions blending;
-  std::function<void(const std::string&)> progress;  ///< called about once a second while planning
+  /// Called with what the planner is doing each time it moves on (often: wrap a user's callback
+  /// in at_most_every(), progress.hpp); plan_path() names the goal and the attempt in each line.
+  ProgressReport progress;
   Deadline deadline;            ///< checked in every loop of the planner and the goal IK; on expiry: PathStatus::expired
 };
 
