@@ -83,7 +83,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kPaper14PullBackMs = 20.0;
 constexpr double kSpeedupOverOmpl = 100.0;
 constexpr double kGeneratedSuccessPercent = 99.0;
-constexpr int kTimeoutsInARow = 3;
 constexpr double kRepeatBudgetMs = 5000.0;  // per scene and planner: fewer repeats when planning is slow
 
 struct Options {
@@ -102,6 +101,7 @@ struct Options {
   double free_clearance = rrsim::PathOptions{}.free_clearance;  ///< of the generated scenes' plans
   rrsim::GeneratorOptions generator;  ///< of the generated scenes (--joints sets their range of joints)
   int ompl_generated = 10;            ///< OMPL also on the first this many generated scenes (0: none)
+  int ompl_stop_after = 0;            ///< OMPL seeds of a planner stop after this many time-outs in a row (0: never)
 };
 
 /// Options from the command line (CLI11, as the rrsim command); --quick shrinks what is not given.
@@ -122,7 +122,12 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
                      "OMPL RRTConnect and PRM also on the first N generated scenes, seeds 1..min(--seeds, 3) each "
                      "(default 10; 3 with --quick; 0: none; none with --no-samples unless given)")
           ->check(CLI::NonNegativeNumber);
-  app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats, 50 generated scenes");
+  auto* stop_after =
+      app.add_option("--ompl-stop-after", o.ompl_stop_after,
+                     "stop a planner's OMPL seeds on a scene after this many time-outs in a row (default 0: run "
+                     "every seed, as the issue's protocol asks; 3 with --quick)")
+          ->check(CLI::NonNegativeNumber);
+  app.add_flag("--quick", o.quick, "2 s, 3 seeds, 3 repeats, 50 generated scenes, OMPL stopped after 3 time-outs in a row");
   app.add_option("--profile", o.profile, "only plan this sample scene (pull-back) --count times, for profiling")
       ->check(CLI::IsMember({"paper12", "paper14", "six", "desk"}));
   app.add_option("--count", o.count, "plans of --profile (default 20)")->check(CLI::PositiveNumber);
@@ -155,6 +160,7 @@ Options parse_options(CLI::App& app, int argc, char** argv) {
     if (seconds->count() == 0) o.ompl_seconds = 2.0;
     if (seeds->count() == 0) o.seeds = 3;
     if (repeats->count() == 0) o.repeats = 3;
+    if (stop_after->count() == 0) o.ompl_stop_after = 3;
   }
   return o;
 }
@@ -273,7 +279,7 @@ OmplRow run_ompl(const rrsim::Scene& scene, const Eigen::VectorXd& goal, rrsim::
       in_a_row = 0;
     } else {
       ++row.timeouts;
-      if (++in_a_row >= kTimeoutsInARow && seed < opt.seeds) {
+      if (opt.ompl_stop_after > 0 && ++in_a_row >= opt.ompl_stop_after && seed < opt.seeds) {
         row.stopped_early = true;
         break;
       }
@@ -305,14 +311,14 @@ void print_rrsim_row(const std::string& scene, const char* method, const RrsimRo
               r.result.t.empty() ? 0.0 : r.result.t.back(), r.note.c_str());
 }
 
-void print_ompl_row(const std::string& scene, const char* planner, const OmplRow& r, int seeds) {
+void print_ompl_row(const std::string& scene, const char* planner, const OmplRow& r, const Options& opt) {
   char median_text[32] = "-";
   if (!r.success_s.empty()) std::snprintf(median_text, sizeof median_text, "%.3f", median(r.success_s));
   std::string notes = r.note;
   if (r.stopped_early) {
     if (!notes.empty()) notes += "; ";
-    notes += "stopped after " + std::to_string(kTimeoutsInARow) + " time-outs in a row (" + std::to_string(r.runs) +
-             " of " + std::to_string(seeds) + " seeds run)";
+    notes += "stopped after " + std::to_string(opt.ompl_stop_after) + " time-outs in a row (" + std::to_string(r.runs) +
+             " of " + std::to_string(opt.seeds) + " seeds run)";
   }
   std::printf("%-8s %-10s %4d/%-3d %8s %6d %6d %10.3g  %s\n", scene.c_str(), planner, r.success, r.runs, median_text,
               r.false_success, r.timeouts, r.resolution, notes.c_str());
@@ -706,10 +712,10 @@ int main(int argc, char** argv) {
       }
       numbers.have_goal = true;
       numbers.rrt_connect = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::rrt_connect, opt);
-      print_ompl_row(numbers.name, "RRTConnect", numbers.rrt_connect, opt.seeds);
+      print_ompl_row(numbers.name, "RRTConnect", numbers.rrt_connect, opt);
       std::fflush(stdout);
       numbers.prm = run_ompl(scene, *goal, rrsim::bench::OmplPlanner::prm, opt);
-      print_ompl_row(numbers.name, "PRM", numbers.prm, opt.seeds);
+      print_ompl_row(numbers.name, "PRM", numbers.prm, opt);
       std::fflush(stdout);
     }
 

@@ -17,8 +17,8 @@ namespace rrsim::detail {
 /// `pose` holds the scene's goal rows alone (make_equations() without passages or contacts). The
 /// analytic sub-solvers put a threaded link on its opening's centre or axis; on a robot with no
 /// joint to spare that can leave the link short of its wall or another link in an obstacle,
-/// although the opening's play allows a solution (generated seed 1875: a thick hole threaded by
-/// L4, exactly J1..J4 before it). Each step is the least joint motion whose linearisation keeps
+/// although the opening's play allows a solution (generated seed 5987: a thin gap threaded by L4
+/// and a thin hole by L7, nine of the ten joints in the analytic blocks). Each step is the least joint motion whose linearisation keeps
 /// the goal pose (the pose rows' null space, plus a least-norm correction of what is left of it)
 /// and meets rows that bring every link piece and link pair near contact to `margin + gap`, and
 /// each passage's link across its wall's mid-plane (its proximal end on the base's side); no robot

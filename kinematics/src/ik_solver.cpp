@@ -31,8 +31,9 @@ Eigen::VectorXd initial_value(const Scene& scene, const ConstraintEquations& equ
   return q;
 }
 
-/// How many initial values solve_ik() tries: the backbone, the start, three other bulges.
-constexpr int kSeeds = 5;
+/// How many initial values solve_ik() tries: the backbone, the start, three other bulges, and the
+/// backbone laid from the zero configuration.
+constexpr int kSeeds = 6;
 
 /// How many other position triples the pure sweeps try before giving up.
 constexpr int kPositionAlternatives = 6;
@@ -221,15 +222,23 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
 
   // Initial values, tried in turn until one converges to a valid solution:
   // the backbone through the openings, the user's start itself, then the backbone bulged the
-  // other ways (turned about each piece's chord by 90, 180 and 270 degrees).
+  // other ways (turned about each piece's chord by 90, 180 and 270 degrees), and last the backbone
+  // laid from the zero configuration instead of the start: the laying keeps each joint on the
+  // side of its start, and a start bent back (generated seed 234: J3 at -90 degrees, the arm made
+  // bent forward at +95) lays the arm folded, from which no candidate comes out valid.
+  const Eigen::VectorXd zeros = Eigen::VectorXd::Zero(chain.dof());
   for (int attempt = 0; attempt < (relaxable ? 2 : 1) * kSeeds; ++attempt) {
     if (options.deadline.expired()) out.expired = true;
     if (out.expired) break;
     const int seed = attempt % kSeeds;
+    const bool from_zeros = seed == kSeeds - 1;
+    if (from_zeros && start.isZero()) continue;  // the first seed laid it so already
     const ConstraintEquations& equations = attempt < kSeeds ? exact : relaxed;
     SweepWorkspace sweeps(chain, equations);
     NewtonWorkspace newton(chain, equations);
-    const Eigen::VectorXd initial = seed == 1 ? start : initial_value(scene, equations, ws, start, seed == 0 ? 0 : seed - 1);
+    const Eigen::VectorXd initial = seed == 1     ? start
+                                    : from_zeros ? initial_value(scene, equations, ws, zeros, 0)
+                                                 : initial_value(scene, equations, ws, start, seed == 0 ? 0 : seed - 1);
     if (attempt == 0) out.initial = initial;
     if (seed == 1) forward_kinematics(chain, ws, initial);  // initial_value() leaves ws at its result
     const SweepPlan plan = plan_sweep(chain, equations, ws);

@@ -102,25 +102,41 @@ TEST(IkSolver, NearestCandidateOnThePoseAloneWhenThePassageCentresOverconstrain)
   EXPECT_EQ(result.solutions.front().branch, "the nearest candidate converged on the pose alone");
 }
 
-// Generated seed 1875: 10 joints, a thick hole threaded by L4 with exactly J1..J4 before it and
-// the pose held by the six others, so no joint is left to spare. The candidates converge with L4
-// on the hole's axis (or through its centre) but short of the wall; the hole's play allows a
-// solution (the scene was built around one), which the goal repair reaches by small motions
-// that keep the pose.
+// Generated seed 5987: 10 joints, L4 through a thin gap and L7 through a thin hole; the analytic
+// blocks take nine of the ten joints (the gap J4, the hole J6 and J7, the position J2, J3 and J5,
+// the wrist). Every candidate from every initial value converges refused; the openings' play
+// allows a solution (the scene was built around one), which the goal repair reaches by small
+// motions that keep the pose. (Seed 1875 was this test's scene until the backbone laid from the
+// zero configuration solved it.)
 TEST(IkSolver, RefusedCandidateRepairedOnThePoseWhereNoJointIsLeftToSpare) {
-  const GeneratedScene generated = generate_feasible_scene(1875);
+  const GeneratedScene generated = generate_feasible_scene(5987);
   ASSERT_EQ(generated.scene.robot.dof(), 10);
-  ASSERT_EQ(generated.scene.passages.size(), 1u);
+  ASSERT_EQ(generated.scene.passages.size(), 2u);
   ASSERT_EQ(generated.scene.passages.front().link, 4);
   const IkResult result = solve_ik(generated.scene);
-  expect_valid_solutions(generated.scene, result, "generated seed 1875");
+  expect_valid_solutions(generated.scene, result, "generated seed 5987");
   ASSERT_FALSE(result.solutions.empty()) << result.failure;
   EXPECT_EQ(result.solutions.front().branch, "a refused candidate repaired on the goal pose");
   EXPECT_GT(result.solutions.front().iterations, 0);  // the repair's steps and its polish on the pose
   KinematicsWorkspace ws(generated.scene.robot);
   const ValidityReport report = check_configuration(generated.scene, ws, result.solutions.front().q);
-  ASSERT_EQ(report.passages.size(), 1u);
-  EXPECT_TRUE(report.passages.front().crosses && report.passages.front().inside && report.passages.front().forward);
+  ASSERT_EQ(report.passages.size(), 2u);
+  for (const auto& passage : report.passages) EXPECT_TRUE(passage.crosses && passage.inside && passage.forward);
+}
+
+// Generated seed 234: its start bends J3 back (-90 degrees), and the backbone laid from it folds
+// the arm (J3 at its limit, -170), from which no candidate comes out valid; the arm was made bent
+// forward (J3 at +95). The backbone laid from the zero configuration instead solves it.
+TEST(IkSolver, BackboneLaidFromZerosWhereTheStartFoldsTheArm) {
+  const GeneratedScene generated = generate_feasible_scene(234);
+  ASSERT_TRUE(generated.scene.start.has_value());
+  ASSERT_LT((*generated.scene.start)[2], -1.5);
+  ASSERT_GT(generated.q_made_from[2], 1.5);
+  const IkResult result = solve_ik(generated.scene);
+  expect_valid_solutions(generated.scene, result, "generated seed 234");
+  ASSERT_FALSE(result.solutions.empty()) << result.failure;
+  EXPECT_EQ(result.solutions.front().branch.rfind("start 5: ", 0), 0u) << result.solutions.front().branch;
+  EXPECT_GT(result.solutions.front().q[2], 1.5);  // J3 bent forward, as the arm was made
 }
 
 TEST(IkSolver, UnreachableGoalFailsWithAReason) {
