@@ -226,14 +226,23 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
   // laid from the zero configuration instead of the start: the laying keeps each joint on the
   // side of its start, and a start bent back (generated seed 234: J3 at -90 degrees, the arm made
   // bent forward at +95) lays the arm folded, from which no candidate comes out valid.
+  // Without --all, where none of them gave a valid solution, one more attempt: the first initial
+  // value with every branch combination of its analytic blocks, as --all tries them (each
+  // candidate otherwise takes the branch of the smallest increments; generated seeds 2346 and 4637
+  // had no solution but with --all). Not for the paper's pure sweeps, whose success the IK bench
+  // measures as the paper has it, nor for Newton alone, which takes no branches.
   const Eigen::VectorXd zeros = Eigen::VectorXd::Zero(chain.dof());
-  for (int attempt = 0; attempt < (relaxable ? 2 : 1) * kSeeds; ++attempt) {
+  const int plain_attempts = (relaxable ? 2 : 1) * kSeeds;
+  const bool branch_pass = !options.all && options.method == IkMethod::automatic;
+  for (int attempt = 0; attempt < plain_attempts + (branch_pass ? 1 : 0); ++attempt) {
     if (options.deadline.expired()) out.expired = true;
     if (out.expired) break;
-    const int seed = attempt % kSeeds;
+    const bool every_branch = attempt == plain_attempts;
+    const int seed = every_branch ? 0 : attempt % kSeeds;
     const bool from_zeros = seed == kSeeds - 1;
     if (from_zeros && start.isZero()) continue;  // the first seed laid it so already
-    const ConstraintEquations& equations = attempt < kSeeds ? exact : relaxed;
+    const bool thin = !every_branch && attempt >= kSeeds;
+    const ConstraintEquations& equations = thin ? relaxed : exact;
     SweepWorkspace sweeps(chain, equations);
     NewtonWorkspace newton(chain, equations);
     const Eigen::VectorXd initial = seed == 1     ? start
@@ -246,9 +255,10 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
       out.plan = describe(plan, equations, scene);
       plan_failure = plan.failure;
     }
-    // Branch combinations of the first sweep (first seed, --all): block b takes branch digits[b].
+    // Branch combinations of the first sweep (first seed: with --all, or in the last attempt): block
+    // b takes branch digits[b].
     std::vector<std::vector<int>> combinations;
-    if (!options.all || options.method == IkMethod::newton || attempt > 0) {
+    if (options.method == IkMethod::newton || !((options.all && attempt == 0) || every_branch)) {
       combinations.push_back({});
     } else {
       std::vector<int> counts(plan.blocks.size(), 1);
@@ -309,7 +319,7 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
         solution.q = c.result.q;
         solution.report = check_configuration(scene, ws, c.result.q);
         solution.iterations = c.result.iterations;
-        solution.branch = (attempt == 0 ? "" : "start " + std::to_string(seed) + (attempt >= kSeeds ? " (thin model)" : "") + ": ") +
+        solution.branch = (attempt == 0 ? "" : every_branch ? "every branch of start 0: " : "start " + std::to_string(seed) + (thin ? " (thin model)" : "") + ": ") +
                         branch_text(plan, branches);
         if (solution.report.valid) {
           const bool duplicate = std::any_of(out.solutions.begin(), out.solutions.end(),

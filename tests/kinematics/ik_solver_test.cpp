@@ -139,6 +139,20 @@ TEST(IkSolver, BackboneLaidFromZerosWhereTheStartFoldsTheArm) {
   EXPECT_GT(result.solutions.front().q[2], 1.5);  // J3 bent forward, as the arm was made
 }
 
+// Generated seed 2346: from every initial value the branch of the smallest increments comes out
+// refused (L8 in a ball); --all, which tries every branch combination of the first, found the
+// solution that auto missed. Auto now tries them too before it gives up.
+TEST(IkSolver, AutoTriesEveryBranchOfTheFirstInitialValueBeforeItGivesUp) {
+  const GeneratedScene generated = generate_feasible_scene(2346);
+  const IkResult result = solve_ik(generated.scene);
+  expect_valid_solutions(generated.scene, result, "generated seed 2346");
+  ASSERT_FALSE(result.solutions.empty()) << result.failure;
+  EXPECT_EQ(result.solutions.front().branch.rfind("every branch of start 0: ", 0), 0u) << result.solutions.front().branch;
+  IkOptions all;
+  all.all = true;
+  EXPECT_FALSE(solve_ik(generated.scene, all).solutions.empty());
+}
+
 TEST(IkSolver, UnreachableGoalFailsWithAReason) {
   Scene scene = load_sample("paper14");
   scene.goal->position = Eigen::Vector3d(5.0, 0.0, 0.5);  // beyond the 2.07 m reach
