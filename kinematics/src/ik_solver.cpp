@@ -245,11 +245,14 @@ void solve_with_passages(const Scene& scene, const IkOptions& options, IkResult&
     const ConstraintEquations& equations = thin ? relaxed : exact;
     SweepWorkspace sweeps(chain, equations);
     NewtonWorkspace newton(chain, equations);
-    const Eigen::VectorXd initial = seed == 1     ? start
+    // The last attempt's initial value is the first's, laid already.
+    const Eigen::VectorXd initial = every_branch ? out.initial
+                                    : seed == 1  ? start
                                     : from_zeros ? initial_value(scene, equations, ws, zeros, 0)
                                                  : initial_value(scene, equations, ws, start, seed == 0 ? 0 : seed - 1);
     if (attempt == 0) out.initial = initial;
-    if (seed == 1) forward_kinematics(chain, ws, initial);  // initial_value() leaves ws at its result
+    // initial_value() leaves ws at its result; the others need their FK.
+    if (seed == 1 || every_branch) forward_kinematics(chain, ws, initial);
     const SweepPlan plan = plan_sweep(chain, equations, ws);
     if (attempt == 0) {
       out.plan = describe(plan, equations, scene);

@@ -317,7 +317,7 @@ TEST(Progress, WithinNamesThePartOfTheWork) {
 TEST(Progress, PlanLinesNameTheGoalAndTheAttempt) {
   std::vector<std::string> lines;
   PathOptions options;
-  options.progress = at_most_every(std::chrono::seconds(0), [&](const std::string& what) { lines.push_back(what); });
+  options.progress = [&](const std::string& what) { lines.push_back(what); };
   const PathResult path = plan_path(load_sample("paper14"), options);
   ASSERT_EQ(path.status, PathStatus::found) << path.failure;
   ASSERT_FALSE(lines.empty());
@@ -342,8 +342,8 @@ TEST(PathPlanner, StuckPullBackReportsTheAttemptThatCameBackFurthest) {
   PathOptions first_only = options;
   first_only.retry = false;
   const PathResult first = plan_path(scene, goals.solutions.front().q, first_only);
-  std::vector<std::string> lines;  // every progress line (no period between them)
-  options.progress = at_most_every(std::chrono::seconds(0), [&](const std::string& what) { lines.push_back(what); });
+  std::vector<std::string> lines;  // every progress line (the planner throttles none)
+  options.progress = [&](const std::string& what) { lines.push_back(what); };
   const PathResult furthest = plan_path(scene, goals.solutions.front().q, options);
   // Each retry's lines name it.
   for (const std::string retry : {"retry 1 of 13: ", "retry 13 of 13: "}) {
